@@ -1,0 +1,1 @@
+water_add_chapter(01_ads_lighting)

@@ -1,0 +1,30 @@
+# The shared library every chapter links: the math helpers (pure C++, unit-tested without a
+# GL context) and the GL, window and UI wrappers.
+
+add_library(water_math STATIC
+    camera.cpp
+    cli.cpp
+    image.cpp
+    lighting.cpp
+    mesh_data.cpp
+    params.cpp
+    shader_source.cpp
+    water_math.cpp)
+target_include_directories(water_math PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(water_math PUBLIC glm::glm PRIVATE PkgConfig::STB water_warnings)
+target_compile_definitions(water_math PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
+
+add_library(water_common STATIC
+    app.cpp
+    gl_objects.cpp
+    gpu_timer.cpp
+    mesh.cpp
+    shader.cpp
+    ui.cpp
+    window.cpp)
+target_link_libraries(water_common
+    PUBLIC water_math glad OpenGL::GL
+    PRIVATE glfw PkgConfig::IMGUI water_warnings)
+# ImGui's headers are third-party: keep their warnings out of ours.
+target_include_directories(water_common SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_compile_definitions(water_common PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")

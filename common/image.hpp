@@ -1,0 +1,37 @@
+// 8-bit images in memory and as PNG files (stb_image_write / stb_image).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace water {
+
+// Tightly packed 8-bit pixels, row 0 at the top.
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 4;
+    std::vector<std::uint8_t> pixels;
+};
+
+// Writes a PNG through a temporary file beside `path` and a rename, so a failure leaves no
+// file behind. Throws std::runtime_error naming the path and the reason.
+void writePng(const std::string& path, const Image& image);
+
+// Reads a PNG (converted to `channels` channels). Throws std::runtime_error on failure.
+Image readPng(const std::string& path, int channels = 4);
+
+// Whether a file can be created at `path` (its folder exists and is writable), so a chapter
+// can refuse a bad --screenshot path before it renders. Sets `reason` when not.
+bool canCreateFile(const std::string& path, std::string& reason);
+
+// Per-pixel comparison of two images of the same size.
+struct ImageDifference {
+    double meanAbs = 0.0;        // mean absolute channel difference, 0..255
+    int maxAbs = 0;              // largest channel difference, 0..255
+    double fractionAbove = 0.0;  // fraction of pixels with a channel differing > threshold
+};
+ImageDifference compareImages(const Image& a, const Image& b, int threshold);
+
+}  // namespace water

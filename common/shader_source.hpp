@@ -1,0 +1,33 @@
+// GLSL source handling that needs no GL context: `#include "file"` and error-line mapping.
+// GLSL 3.30 has no #include; this loader adds one so the shared GLSL helpers in
+// shaders/common/ are written once, and it keeps every error pointing at the right file.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace water {
+
+// A shader that cannot be read, compiled or linked. The message has the form
+// "path:line: message" wherever the driver gives a line.
+class ShaderError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ShaderSource {
+    std::string text;                // what the driver compiles
+    std::vector<std::string> files;  // files[i] is GLSL source-string number i in #line
+};
+
+// Reads `path` and expands each `#include "name"` line with the file root/name, once per file.
+// Inserts `#line` directives so that line numbers in driver errors stay those of each file.
+// Throws ShaderError naming the full path of a file that is missing or unreadable.
+ShaderSource loadShaderSource(const std::string& path, const std::string& includeRoot);
+
+// Rewrites a driver's compile log so each "0:12(5): error ..." (Mesa), "0(12) : error ..."
+// (NVIDIA) or "ERROR: 0:12: ..." (AMD, Apple) line reads "path:12: error ...".
+std::string mapShaderLog(const std::string& log, const std::vector<std::string>& files);
+
+}  // namespace water

@@ -8,6 +8,7 @@ add_library(water_math STATIC
     lighting.cpp
     mesh_data.cpp
     params.cpp
+    procedural.cpp
     shader_source.cpp
     water_math.cpp)
 target_include_directories(water_math PUBLIC ${PROJECT_SOURCE_DIR})

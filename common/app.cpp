@@ -257,6 +257,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         ui = std::make_unique<UiLayer>(window->handle());
     }
     bool showUi = uiAvailable;
+    long uiFrames = 0;
 
     // Headless frames go into an offscreen framebuffer of --size; windowed ones to the window.
     std::optional<Framebuffer> offscreen;
@@ -335,16 +336,23 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         if (showUi && ui) {
             auto scope = timer.pass("ui");
             frame.bindTarget();
-            ui->beginFrame(frame.width, frame.height, headless);
-            PanelInfo panel{info.title,
-                            info.summary,
-                            "docs/" + info.id + ".md",
-                            shaders.lastError(),
-                            diagnostics.first,
-                            smoothedFrameMs > 0.0 ? 1000.0 / smoothedFrameMs : 0.0,
-                            smoothedFrameMs};
-            drawChapterPanel(panel, params, timer);
-            chapter.ui();
+            const PanelInfo panel{info.title,
+                                  info.summary,
+                                  "docs/" + info.id + ".md",
+                                  shaders.lastError(),
+                                  diagnostics.first,
+                                  smoothedFrameMs > 0.0 ? 1000.0 / smoothedFrameMs : 0.0,
+                                  smoothedFrameMs};
+            // ImGui sizes a new window in its first frame and shows it from the second: a
+            // single headless frame builds one frame to throw away first.
+            for (int pass = (uiFrames++ == 0 && headless) ? 0 : 1; pass < 2; ++pass) {
+                ui->beginFrame(frame.width, frame.height, headless);
+                drawChapterPanel(panel, params, timer);
+                chapter.ui();
+                if (pass == 0) {
+                    ui->discardFrame();
+                }
+            }
             ui->endFrame();
         }
 

@@ -138,7 +138,7 @@ std::string ShaderLibrary::path(const std::string& name) const {
 }
 
 std::filesystem::file_time_type ShaderLibrary::newestTime(const Program& program) const {
-    std::filesystem::file_time_type newest{};
+    auto newest = std::filesystem::file_time_type::min();  // (the clock's epoch is not 1970)
     for (const std::string& file : program.files()) {
         std::error_code error;
         const auto time = std::filesystem::last_write_time(file, error);

@@ -18,13 +18,14 @@ std::string readFile(const std::string& path) {
     return text.str();
 }
 
-void expand(const std::string& path, const std::string& root, ShaderSource& out, int depth) {
+void expand(const std::string& path, const std::string& text, const std::string& root,
+            ShaderSource& out, int depth) {
     if (depth > 16) {
         throw ShaderError(path + ": #include nested too deeply (a cycle?)");
     }
     const int fileIndex = static_cast<int>(out.files.size());
     out.files.push_back(path);
-    std::istringstream lines(readFile(path));
+    std::istringstream lines(text);
     static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
     std::string line;
     int lineNumber = 0;
@@ -39,7 +40,7 @@ void expand(const std::string& path, const std::string& root, ShaderSource& out,
             if (std::find(out.files.begin(), out.files.end(), included) == out.files.end()) {
                 const int includedIndex = static_cast<int>(out.files.size());
                 out.text += "#line 1 " + std::to_string(includedIndex) + "\n";
-                expand(included, root, out, depth + 1);
+                expand(included, readFile(included), root, out, depth + 1);
             }
             out.text +=
                 "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileIndex) + "\n";
@@ -53,7 +54,14 @@ void expand(const std::string& path, const std::string& root, ShaderSource& out,
 
 ShaderSource loadShaderSource(const std::string& path, const std::string& includeRoot) {
     ShaderSource source;
-    expand(path, includeRoot, source, 0);
+    expand(path, readFile(path), includeRoot, source, 0);
+    return source;
+}
+
+ShaderSource shaderSourceFromText(const std::string& name, const std::string& text,
+                                  const std::string& includeRoot) {
+    ShaderSource source;
+    expand(name, text, includeRoot, source, 0);
     return source;
 }
 

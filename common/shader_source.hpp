@@ -26,6 +26,11 @@ struct ShaderSource {
 // Throws ShaderError naming the full path of a file that is missing or unreadable.
 ShaderSource loadShaderSource(const std::string& path, const std::string& includeRoot);
 
+// The same for GLSL held in memory (tests build their shaders this way); `name` stands for
+// the text in error messages.
+ShaderSource shaderSourceFromText(const std::string& name, const std::string& text,
+                                  const std::string& includeRoot);
+
 // Rewrites a driver's compile log so each "0:12(5): error ..." (Mesa), "0(12) : error ..."
 // (NVIDIA) or "ERROR: 0:12: ..." (AMD, Apple) line reads "path:12: error ...".
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& files);

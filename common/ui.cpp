@@ -43,6 +43,8 @@ void UiLayer::endFrame() {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+void UiLayer::discardFrame() { ImGui::EndFrame(); }
+
 bool UiLayer::wantsMouse() const {
     return ImGui::GetIO().WantCaptureMouse;
 }

@@ -31,7 +31,8 @@ class UiLayer {
     // Starts a UI frame for a target of the given size (headless targets differ from the
     // window). Returns whether the UI wants the mouse / keyboard (then the camera leaves them).
     void beginFrame(int width, int height, bool overrideDisplaySize);
-    void endFrame();  // draws into the currently bound framebuffer
+    void endFrame();      // draws into the currently bound framebuffer
+    void discardFrame();  // ends the frame without drawing it
     bool wantsMouse() const;
     bool wantsKeyboard() const;
 };

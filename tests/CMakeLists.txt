@@ -1,0 +1,109 @@
+# Tests. Labels: "unit" (pure C++, run anywhere), "gl" (need an OpenGL 3.3 context: a display
+# or xvfb-run), "golden" (chapter images against tests/golden/), "cli" (command line).
+include(Catch)
+
+# Pure unit tests of the math helpers in common/: no window, no GL.
+add_executable(unit_tests
+    main.cpp
+    test_camera.cpp
+    test_cli.cpp
+    test_image.cpp
+    test_lighting.cpp
+    test_mesh_data.cpp
+    test_params.cpp
+    test_procedural.cpp
+    test_shader_source.cpp
+    test_water_math.cpp)
+target_link_libraries(unit_tests PRIVATE water_math Catch2::Catch2 water_warnings)
+catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+
+# Tests on the real driver: each GLSL helper against its C++ twin, shader errors, reload.
+add_executable(gl_tests
+    main.cpp
+    gl/gl_context.cpp
+    gl/test_parity_lighting.cpp
+    gl/test_shader_errors.cpp)
+target_include_directories(gl_tests PRIVATE gl)
+target_link_libraries(gl_tests PRIVATE water_common Catch2::Catch2 water_warnings)
+target_compile_definitions(gl_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
+catch_discover_tests(gl_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
+
+# Compares a rendered PNG with its reference (used by the golden-image tests).
+add_executable(image_compare tools/image_compare.cpp)
+target_link_libraries(image_compare PRIVATE water_math water_warnings)
+
+# Golden images: each chapter and view rendered small at a fixed time, compared with
+# tests/golden/<chapter>_<view>.png. scripts/update-golden.sh regenerates them on purpose.
+set(WATER_GOLDEN_ARGS --headless --size 320x180 --time 2 CACHE INTERNAL "")
+function(water_golden_test chapter view)
+    set(name ${chapter}_${view})
+    add_test(NAME "golden: ${name}"
+        COMMAND ${CMAKE_COMMAND}
+            -DCHAPTER=$<TARGET_FILE:ch${chapter}>
+            -DCOMPARE=$<TARGET_FILE:image_compare>
+            "-DARGS=${WATER_GOLDEN_ARGS};--view;${view}"
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}.png
+            -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}.png
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+    set_tests_properties("golden: ${name}" PROPERTIES LABELS "gl;golden")
+endfunction()
+
+water_golden_test(01_ads_lighting front)
+water_golden_test(01_ads_lighting side)
+
+# Command-line and bad-input tests: run a chapter, check its exit status and its message.
+# water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>] [NO_FILE <path>]
+#                ARGS <arguments...>)
+function(water_cli_test)
+    cmake_parse_arguments(T "GL" "NAME;EXIT;OUTPUT;ENV;NO_FILE;CHAPTER" "ARGS" ${ARGN})
+    if(NOT T_CHAPTER)
+        set(T_CHAPTER 01_ads_lighting)
+    endif()
+    add_test(NAME "cli: ${T_NAME}"
+        COMMAND ${CMAKE_COMMAND}
+            -DCOMMAND=$<TARGET_FILE:ch${T_CHAPTER}>
+            "-DARGS=${T_ARGS}"
+            -DEXPECT_EXIT=${T_EXIT}
+            "-DEXPECT_OUTPUT=${T_OUTPUT}"
+            "-DENV=${T_ENV}"
+            "-DNO_FILE=${T_NO_FILE}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+    set(labels cli)
+    if(T_GL)
+        list(APPEND labels gl)
+    endif()
+    set_tests_properties("cli: ${T_NAME}" PROPERTIES LABELS "${labels}")
+endfunction()
+
+water_cli_test(NAME "unknown flag" EXIT 2 OUTPUT "unknown argument '--bogus'" ARGS --bogus)
+water_cli_test(NAME "size 0x0" EXIT 2 OUTPUT "bad argument '--size 0x0'.*WxH" ARGS --size 0x0)
+water_cli_test(NAME "size malformed" EXIT 2 OUTPUT "'--size big'" ARGS --size big)
+water_cli_test(NAME "time negative" EXIT 2 OUTPUT "'--time -3'" ARGS --time -3)
+water_cli_test(NAME "frames zero" EXIT 2 OUTPUT "'--frames 0'" ARGS --frames 0)
+water_cli_test(NAME "missing value" EXIT 2 OUTPUT "missing value for '--screenshot'" ARGS --screenshot)
+water_cli_test(NAME "unknown parameter" EXIT 2 OUTPUT "--set nosuch.param=1.*unknown parameter"
+    ARGS --set nosuch.param=1)
+water_cli_test(NAME "parameter out of range" EXIT 2 OUTPUT "light.intensity.*0..3"
+    ARGS --set light.intensity=9)
+water_cli_test(NAME "bad choice" EXIT 2 OUTPUT "phong\\|blinn-phong" ARGS --set shading.model=flat)
+water_cli_test(NAME "unknown view" EXIT 2 OUTPUT "'--view nowhere'.*front, side, top"
+    ARGS --view nowhere)
+water_cli_test(NAME "missing shader folder" EXIT 1
+    OUTPUT "shader folder not found: /nonexistent/shaders/01_ads_lighting"
+    ARGS --headless --shaders /nonexistent/shaders)
+water_cli_test(NAME "unwritable screenshot" EXIT 1 OUTPUT "cannot write screenshot /nonexistent-dir/a.png"
+    NO_FILE /nonexistent-dir/a.png ARGS --headless --screenshot /nonexistent-dir/a.png)
+water_cli_test(NAME "help" EXIT 0 OUTPUT "--headless.*--benchmark N.*views: front side top" ARGS --help)
+water_cli_test(NAME "list params" EXIT 0 OUTPUT "light.intensity +1 +0..3 +I_light"
+    ARGS --list-params)
+water_cli_test(NAME "list params after set" EXIT 0 OUTPUT "shading.model +blinn-phong"
+    ARGS --set shading.model=blinn-phong --list-params)
+water_cli_test(NAME "needs OpenGL 3.3 core" GL EXIT 1
+    OUTPUT "OpenGL 3.3 core profile is required, but this system offers OpenGL 3.0"
+    ENV MESA_GL_VERSION_OVERRIDE=3.0 ARGS --headless)
+water_cli_test(NAME "headless frame" GL EXIT 0 OUTPUT "wrote .*cli_frame.png \\(64x48\\)"
+    ARGS --headless --size 64x48 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/cli_frame.png)
+water_cli_test(NAME "benchmark" GL EXIT 0 OUTPUT "frame \\(CPU\\).*scene \\(GPU\\)"
+    ARGS --headless --size 320x180 --benchmark 5)
+water_cli_test(NAME "tiny and huge sizes" GL EXIT 0 ARGS --headless --size 1x1 --frames 2)
+water_cli_test(NAME "ui headless" GL EXIT 0 ARGS --headless --size 640x360 --ui --frames 2)

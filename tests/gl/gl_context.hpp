@@ -1,0 +1,27 @@
+// A hidden window with an OpenGL 3.3 core context for the tests that run on the real driver
+// (llvmpipe in CI). Tests with a context carry the ctest label "gl".
+#pragma once
+
+#include "common/shader.hpp"
+
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace water::test {
+
+// Makes the shared test context current (created on first use).
+void requireGlContext();
+
+// The configured shader root (shaders/), for #include "common/...".
+std::string shaderRoot();
+
+// Evaluates GLSL over a grid of inputs on the GPU. `inputs[k][i]` is the k-th vec4 input of
+// case i (the shader reads it as `in0`, `in1`, ...); `body` computes `vec4 result`. The
+// shader includes `include` (e.g. "common/lighting.glsl") first. Returns one vec4 per case,
+// rendered into a float texture and read back.
+std::vector<glm::vec4> evaluateGlsl(const std::string& include, const std::string& body,
+                                    const std::vector<std::vector<glm::vec4>>& inputs);
+
+}  // namespace water::test

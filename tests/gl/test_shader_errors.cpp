@@ -1,0 +1,77 @@
+// Shader errors on the real driver: file and line, and hot reload that keeps the last good
+// program.
+#include "common/shader.hpp"
+#include "gl_context.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+using namespace water;
+namespace fs = std::filesystem;
+
+namespace {
+struct Folder {
+    fs::path root = fs::temp_directory_path() /
+                    ("water_gl_shader_test_" +
+                     std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    Folder() {
+        fs::create_directories(root / "common");
+        fs::create_directories(root / "99_test");
+        write("99_test/quad.vert", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n");
+        write("99_test/good.frag",
+              "#version 330 core\nout vec4 c;\nuniform float v;\nvoid main() { c = vec4(v); }\n");
+    }
+    ~Folder() { fs::remove_all(root); }
+    void write(const std::string& name, const std::string& text) const {
+        std::ofstream(root / name) << text;
+    }
+};
+}  // namespace
+
+TEST_CASE("a compile error names the file and the line", "[gl][shader]") {
+    test::requireGlContext();
+    Folder f;
+    f.write("common/helper.glsl", "float helper() {\n    return undefinedThing;\n}\n");
+    f.write("99_test/bad.frag",
+            "#version 330 core\n#include \"common/helper.glsl\"\nout vec4 c;\n"
+            "void main() { c = vec4(helper()); }\n");
+    ShaderLibrary library(f.root.string(), (f.root / "99_test").string());
+    try {
+        library.load("quad.vert", "bad.frag");
+        FAIL("the broken shader compiled");
+    } catch (const ShaderError& error) {
+        // The error is on line 2 of the included helper, not of the file that includes it.
+        CHECK_THAT(error.what(), Catch::Contains((f.root / "common/helper.glsl").string() + ":2:"));
+    }
+}
+
+TEST_CASE("hot reload keeps the last good program and reports the error", "[gl][shader]") {
+    test::requireGlContext();
+    Folder f;
+    ShaderLibrary library(f.root.string(), (f.root / "99_test").string());
+    Program& program = library.load("quad.vert", "good.frag");
+    const GLuint goodId = program.id();
+    CHECK(goodId != 0);
+
+    // Break the file (with a newer modification time) and reload.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    f.write("99_test/good.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = oops; }\n");
+    fs::last_write_time(f.root / "99_test/good.frag",
+                        fs::file_time_type::clock::now() + std::chrono::seconds(1));
+    library.reloadChanged();
+    CHECK(program.id() == goodId);
+    CHECK_THAT(library.lastError(), Catch::Contains("good.frag:3:"));
+
+    // Mend it: the new program replaces the old one and the error clears.
+    f.write("99_test/good.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n");
+    fs::last_write_time(f.root / "99_test/good.frag",
+                        fs::file_time_type::clock::now() + std::chrono::seconds(2));
+    library.reloadChanged();
+    CHECK(library.lastError().empty());
+    CHECK(program.id() != 0);
+    CHECK(glGetError() == GL_NO_ERROR);
+}

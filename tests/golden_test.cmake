@@ -8,6 +8,12 @@ execute_process(COMMAND "${CHAPTER}" ${ARGS} --screenshot "${OUTPUT}"
 if(NOT result EQUAL 0)
     message(FATAL_ERROR "rendering failed (exit ${result}):\n${out}${err}")
 endif()
+if(DEFINED ENV{WATER_UPDATE_GOLDEN})
+    # scripts/update-golden.sh: the new image becomes the reference.
+    file(COPY_FILE "${OUTPUT}" "${REFERENCE}")
+    message("updated ${REFERENCE}")
+    return()
+endif()
 if(NOT EXISTS "${REFERENCE}")
     message(FATAL_ERROR "no reference image ${REFERENCE}: run scripts/update-golden.sh")
 endif()

@@ -1,1 +1,2 @@
 water_add_chapter(01_ads_lighting)
+water_add_chapter(02_reflection_refraction)

@@ -20,6 +20,7 @@ add_library(water_common STATIC
     gl_objects.cpp
     gpu_timer.cpp
     mesh.cpp
+    pool_scene.cpp
     shader.cpp
     ui.cpp
     window.cpp)

@@ -1,5 +1,6 @@
 #include "common/gl_objects.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -102,9 +103,9 @@ Framebuffer::Framebuffer(GLenum colorFormat) : colorFormat_(colorFormat) {
     fbo_ = GlHandle<detail::deleteFramebuffer>(id);
 }
 
-void Framebuffer::resize(int width, int height) {
-    width = std::max(width, 1);
-    height = std::max(height, 1);
+void Framebuffer::resize(int width, int height, float scale) {
+    width = std::max(static_cast<int>(static_cast<float>(width) * scale), 1);
+    height = std::max(static_cast<int>(static_cast<float>(height) * scale), 1);
     if (width == width_ && height == height_) {
         return;
     }

@@ -87,7 +87,8 @@ class Framebuffer {
     // colorFormat: GL_RGBA8, GL_RGBA16F, GL_RGBA32F, ...
     explicit Framebuffer(GLenum colorFormat = GL_RGBA8);
     // Reallocates the attachments when the size changes; cheap when it does not.
-    void resize(int width, int height);
+    // `scale` < 1 gives a lower resolution than the window (at least 1x1).
+    void resize(int width, int height, float scale = 1.0f);
     void bind() const;  // binds it and sets the viewport to its size
     GLuint id() const { return fbo_.id(); }
     const Texture& color() const { return color_; }

@@ -1,0 +1,190 @@
+// Chapter 02 - Reflection and refraction through framebuffers
+//
+// A flat water plane over a tiled pool. Two extra passes render the scene into textures:
+//   reflection: the world mirrored in the plane (the view matrix times a mirror matrix),
+//               clipped to the side of the camera;
+//   refraction: the world on the other side of the plane, from the main camera.
+// The water shader samples both at the fragment's screen position and mixes them.
+// Under water the two swap roles: the underside reflects the pool, and the sky is seen
+// through the surface.
+//
+// Read with: docs/02_reflection_refraction.md
+// New since chapter 01: the pool scene (common/pool_scene.cpp), framebuffers that follow the
+// window size, the mirror matrix and clip planes (common/water_math.cpp), water.frag.
+
+#include "common/app.hpp"
+#include "common/pool_scene.hpp"
+#include "common/water_math.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <optional>
+
+namespace {
+
+class ReflectionRefraction : public water::Chapter {
+  public:
+    water::ChapterInfo info() const override {
+        return {"02_reflection_refraction",
+                "02 Reflection and refraction",
+                "Two offscreen passes - the mirrored world and the world beyond the surface - "
+                "sampled by the water plane.",
+                {{"above", {-0.8f, 3.0f, 8.2f}, {0.2f, -1.0f, -0.8f}},
+                 {"below", {-3.2f, -1.25f, 3.3f}, {1.2f, -0.75f, -1.6f}}},
+                {}};
+    }
+
+    void declare(water::Params& params) override {
+        params.addFloat("water.height", &water_.height, 0.0f, -1.5f, 0.35f,
+                        "height h of the water plane (metres)");
+        params.addFloat("water.reflectivity", &water_.reflectivity, 0.5f, 0.0f, 1.0f,
+                        "share of the reflection in the mix with the refraction");
+        params.addColor("water.tint", &water_.tint, {0.05f, 0.3f, 0.35f}, "colour of the water");
+        params.addFloat("water.tintStrength", &water_.tintStrength, 0.15f, 0.0f, 1.0f,
+                        "how much of the water colour is mixed in");
+        params
+            .addFloat("clip.offset", &clipOffset_, 0.02f, 0.0f, 0.5f,
+                      "how far each pass reaches past the plane (hides the seam)")
+            .uniform = false;
+        params
+            .addFloat("reflection.scale", &reflectionScale_, 0.5f, 0.1f, 1.0f,
+                      "resolution of the reflection texture relative to the window")
+            .uniform = false;
+        params
+            .addBool("debug.insets", &showInsets_, true,
+                     "show the reflection (left) and refraction (right) textures")
+            .uniform = false;
+        params.addColor("sun.color", &sunColor_, {1.0f, 0.96f, 0.88f}, "colour of the sunlight");
+        params.addColor("sun.ambient", &sunAmbient_, {0.45f, 0.5f, 0.55f},
+                        "I_global: light from the sky");
+        params_ = &params;
+    }
+
+    void setup(water::SetupContext& context) override {
+        sky_ = &context.shaders.load("sky.vert", "sky.frag");
+        scene_ = &context.shaders.load("scene.vert", "scene.frag");
+        surface_ = &context.shaders.load("water.vert", "water.frag");
+        pool_.emplace();
+        insets_.emplace(context.shaders);
+        reflection_.emplace(GL_RGBA8);
+        refraction_.emplace(GL_RGBA8);
+    }
+
+    void render(const water::Frame& frame, water::GpuTimer& timer) override {
+        const glm::vec3 eye = frame.camera->position();
+        const bool below = water::cameraBelowWater(eye, water_.height);
+        // The framebuffers follow the window (resize() does nothing when the size is the same).
+        reflection_->resize(frame.width, frame.height, reflectionScale_);
+        refraction_->resize(frame.width, frame.height);
+
+        // The camera's side of the plane is mirrored; the other side is seen through it.
+        const glm::vec4 cameraSide = below ? water::clipPlaneBelow(water_.height, clipOffset_)
+                                           : water::clipPlaneAbove(water_.height, clipOffset_);
+        const glm::vec4 farSide = below ? water::clipPlaneAbove(water_.height, clipOffset_)
+                                        : water::clipPlaneBelow(water_.height, clipOffset_);
+        glEnable(GL_CLIP_DISTANCE0);
+        {
+            auto pass = timer.pass("reflection");
+            reflection_->bind();
+            // A mirror flips the winding of every triangle: front faces become clockwise.
+            glFrontFace(GL_CW);
+            drawWorld(water::reflectedView(frame.view, water_.height), frame.projection,
+                      water::mirrorPoint(eye, water_.height), cameraSide);
+            glFrontFace(GL_CCW);
+        }
+        {
+            auto pass = timer.pass("refraction");
+            refraction_->bind();
+            drawWorld(frame.view, frame.projection, eye, farSide);
+        }
+        glDisable(GL_CLIP_DISTANCE0);
+
+        frame.bindTarget();
+        {
+            auto pass = timer.pass("scene");
+            drawWorld(frame.view, frame.projection, eye, glm::vec4(0, 0, 0, 1));
+        }
+        {
+            auto pass = timer.pass("water");
+            surface_->use();
+            surface_->setParams(*params_);
+            surface_->set("view", frame.view);
+            surface_->set("projection", frame.projection);
+            surface_->set("cameraBelow", below);
+            reflection_->color().bind(0);
+            refraction_->color().bind(1);
+            surface_->set("reflectionTexture", 0);
+            surface_->set("refractionTexture", 1);
+            glDisable(GL_CULL_FACE);  // seen from above and from below
+            pool_->drawWaterSurface();
+            glEnable(GL_CULL_FACE);
+        }
+        if (showInsets_) {
+            auto pass = timer.pass("insets");
+            const int w = frame.width / 4;
+            const int h = frame.height / 4;
+            insets_->draw(reflection_->color(), 8, 8, w, h);
+            insets_->draw(refraction_->color(), 16 + w, 8, w, h);
+            frame.bindTarget();
+        }
+    }
+
+  private:
+    // The sky and every solid, seen with `view`, clipped by `clipPlane`.
+    void drawWorld(const glm::mat4& view, const glm::mat4& projection, glm::vec3 eye,
+                   glm::vec4 clipPlane) const {
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_CULL_FACE);
+
+        scene_->use();
+        scene_->setParams(*params_);
+        scene_->set("view", view);
+        scene_->set("projection", projection);
+        scene_->set("cameraPosition", eye);
+        scene_->set("clipPlane", clipPlane);
+        scene_->set("sun.direction", water::poolSunDirection());
+        scene_->set("tiles", 1);
+        pool_->drawSolids(*scene_);
+
+        // The sky last, at the far plane, only where nothing nearer was drawn.
+        glDepthFunc(GL_LEQUAL);
+        glDisable(GL_CULL_FACE);
+        sky_->use();
+        sky_->set("view", view);
+        sky_->set("projection", projection);
+        sky_->set("cameraPosition", eye);
+        sky_->set("clipPlane", clipPlane);
+        sky_->set("skyBox", 0);
+        pool_->drawSky();
+        glEnable(GL_CULL_FACE);
+        glDepthFunc(GL_LESS);
+    }
+
+    struct Water {
+        float height = 0.0f;
+        float reflectivity = 0.5f;
+        glm::vec3 tint{0.0f};
+        float tintStrength = 0.0f;
+    } water_;
+    float clipOffset_ = 0.02f;
+    float reflectionScale_ = 0.5f;
+    bool showInsets_ = true;
+    glm::vec3 sunColor_{1.0f};
+    glm::vec3 sunAmbient_{0.5f};
+
+    const water::Params* params_ = nullptr;
+    const water::Program* sky_ = nullptr;
+    const water::Program* scene_ = nullptr;
+    const water::Program* surface_ = nullptr;
+    std::optional<water::PoolScene> pool_;
+    std::optional<water::TextureInsets> insets_;
+    std::optional<water::Framebuffer> reflection_, refraction_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return water::run<ReflectionRefraction>(argc, argv);
+}

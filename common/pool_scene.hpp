@@ -1,0 +1,77 @@
+// The scene of the water chapters (02-08): a procedural sky cube map, a tiled pool below a
+// water plane, a deck around it, and objects above, below and crossing the surface.
+// It owns the geometry and the textures; each chapter owns the shaders that draw them, so
+// the chapters differ only in what they teach.
+#pragma once
+
+#include "common/gl_objects.hpp"
+#include "common/lighting.hpp"
+#include "common/mesh.hpp"
+#include "common/shader.hpp"
+
+#include <glm/mat4x4.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace water {
+
+// Where things are, in metres. The water plane is y = waterHeight (a chapter parameter);
+// the pool floor, walls and deck are fixed.
+struct PoolLayout {
+    float halfWidth = 4.0f;  // the pool spans x, z in [-halfWidth, halfWidth]
+    float floorY = -2.0f;    // pool floor
+    float deckY = 0.4f;      // top of the walls and the deck around the pool
+    float deckHalfWidth = 40.0f;
+};
+
+// The sun: a directional light, also drawn in the sky.
+glm::vec3 poolSunDirection();  // unit, towards the sun
+
+class PoolScene {
+  public:
+    PoolScene();
+
+    // Draws the sky cube around the camera with `program` (which reads `skyBox`, unit 0).
+    void drawSky() const;
+    // Draws every solid part with `program`: sets `model`, `normalMatrix`, `material.*`,
+    // `uvScale` and `textured` per part and binds its texture to unit 1 (`tiles`).
+    void drawSolids(const Program& program) const;
+    // The water surface: a grid over the pool at y = 0 (place it with the model matrix).
+    void drawWaterSurface() const;
+
+    const Texture& skyCubeMap() const { return sky_; }
+    const Texture& tileTexture() const { return tiles_; }
+    const PoolLayout& layout() const { return layout_; }
+
+  private:
+    struct Part {
+        const Mesh* mesh;
+        glm::mat4 model;
+        Material material;
+        const Texture* texture;  // nullptr: plain material colour
+        glm::vec2 uvScale;
+    };
+    PoolLayout layout_;
+    Texture sky_;
+    Texture tiles_;
+    Texture deckTiles_;
+    std::optional<Mesh> skyCube_, quad_, sphere_, torus_, cube_, waterGrid_;
+    std::vector<Part> parts_;
+};
+
+// Debug views of textures in the corner of the screen (e.g. the reflection and refraction
+// textures of chapter 02).
+class TextureInsets {
+  public:
+    explicit TextureInsets(ShaderLibrary& shaders);
+    // Draws `texture` in the rectangle (x, y, width, height) of the bound framebuffer, in
+    // pixels from the bottom-left corner, with a thin frame.
+    void draw(const Texture& texture, int x, int y, int width, int height) const;
+
+  private:
+    const Program* program_;
+    FullscreenTriangle triangle_;
+};
+
+}  // namespace water

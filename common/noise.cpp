@@ -1,0 +1,406 @@
+#include "common/noise.hpp"
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <thread>
+
+namespace water {
+
+namespace {
+
+bool isPowerOfTwo(int n) {
+    return n > 0 && (n & (n - 1)) == 0;
+}
+
+std::size_t texelCount(NoiseSize size) {
+    return static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height) *
+           static_cast<std::size_t>(size.depth);
+}
+
+void checkAxis(const char* name, int n) {
+    if (n < kMinNoiseSize || n > kMaxNoiseSize || !isPowerOfTwo(n)) {
+        throw std::invalid_argument(std::string("noise: ") + name + " " + std::to_string(n) +
+                                    " is not a power of two in " + std::to_string(kMinNoiseSize) +
+                                    ".." + std::to_string(kMaxNoiseSize));
+    }
+}
+
+// Largest float below 1: the defensive upper clamp for turbulence.
+constexpr float kBelowOne = 0x1.fffffep-1f;
+
+NoiseVolume emptyLike(const NoiseVolume& v) {
+    NoiseVolume out;
+    out.width = v.width;
+    out.height = v.height;
+    out.depth = v.depth;
+    out.values.resize(v.values.size());
+    return out;
+}
+
+// Per-axis lookup for one zoom level: lattice index i = p / s, its wrapped
+// neighbour i - 1, and the weight frac = (p mod s) / s (exact in float since s
+// is a power of two).
+struct AxisTap {
+    int i, iPrev;
+    float frac;
+};
+
+AxisTap axisTap(int p, int s, int n) {
+    const int cells = n / s;
+    const int i = p / s;
+    return AxisTap{i, i == 0 ? cells - 1 : i - 1,
+                   static_cast<float>(p % s) / static_cast<float>(s)};
+}
+
+// The fast generator
+// ------------------
+// The literal formula costs eight lattice lookups per texel per level. Here
+// the work is shared instead:
+//
+// * z, then y (separable, per level): for output slice z, the level's lattice
+//   planes k and k-1 are blended once into one plane of lx * ly values; for
+//   output row y, that plane's rows j and j-1 are blended once into one row c
+//   of lx values. Every texel of the row then needs only c.
+//
+// * x (merged across levels): along x, level s is piecewise linear with knots
+//   at x = i*s, where it takes the value c[i-1] (i-1 wrapped); between knots
+//   i*s and (i+1)*s it runs linearly from c[i-1] to c[i]. The weighted sum of
+//   all levels >= 2s is therefore piecewise linear with knots at multiples of
+//   2s, so its samples at multiples of s are exactly its knot values and the
+//   midpoints between neighbouring knots. The output row is built coarse to
+//   fine like a pyramid: start from the knots of level Z (times Z), then
+//   repeatedly refine the spacing from 2s to s (keep the knots, insert the
+//   midpoints, wrapping at the row end) and add s times level s's own knots,
+//   until the spacing is 1 and the knots are the texels. Same sum as the
+//   formula, with the x interpolation of all levels done in one pass of
+//   about two operations per texel.
+//
+// * Wherever a weight frac is exactly 0 (always at s = 1, every s-th slice or
+//   row otherwise) the formula gives exactly the neighbour's value, so that
+//   plane or row is read in place instead of being blended.
+//
+// * The volume is split into z slabs, one per thread.
+//
+// Everything is in float; the result differs from the double-precision
+// literal reference by about 1e-7.
+
+struct Level {
+    int s;                    // zoom of this level
+    int lx, ly;               // lattice size: W/s, H/s
+    std::size_t planeOffset;  // where this level's interpolated plane lives in Scratch::planes
+};
+
+struct TurbulenceJob {
+    const NoiseVolume* random;
+    std::vector<Level> levels;  // s = Z, Z/2, ..., 1
+    float normalise;            // 1 / (2 * zoom), exact
+    std::size_t planeFloats;
+};
+
+// A lattice plane of one level: lx * ly values with the given row stride.
+struct PlaneView {
+    const float* data;
+    std::size_t rowStride;
+};
+
+// Per-thread working memory, allocated before the threads start so that a
+// worker never allocates (and so never throws).
+struct Scratch {
+    std::vector<float> planes;     // per level: lattice plane interpolated along z
+    std::vector<float> row;        // W floats: lattice row interpolated along y
+    std::vector<float> knots;      // 2 * W floats: two pyramid rows, ping-pong
+    std::vector<PlaneView> views;  // per level: the plane to read, interpolated or in place
+};
+
+// The hot loops below are written as fixed-size blocks of kBlock iterations
+// over __restrict pointers plus a scalar tail: that shape is what GCC's -O2
+// (very cheap cost model) and Clang turn into SIMD code.
+constexpr int kBlock = 8;
+
+// dst[i] = fa * a[i] + fb * b[i] for i in [0, n).
+void lerpRow(float* __restrict dst, const float* __restrict a, const float* __restrict b, float fa,
+             float fb, int n) {
+    int i = 0;
+    for (; i + kBlock <= n; i += kBlock) {
+        for (int t = 0; t < kBlock; ++t) {
+            dst[i + t] = fa * a[i + t] + fb * b[i + t];
+        }
+    }
+    for (; i < n; ++i) {
+        dst[i] = fa * a[i] + fb * b[i];
+    }
+}
+
+// dst[i] = s * c[i - 1 wrapped] for i in [0, n): the knots of the coarsest level.
+void firstKnots(float* __restrict dst, const float* __restrict c, float s, int n) {
+    dst[0] = s * c[n - 1];
+    for (int i = 1; i < n; ++i) {
+        dst[i] = s * c[i - 1];
+    }
+}
+
+// dst[0, 2n) = (n knots at spacing 2s refined to spacing s) + s * c[i - 1 wrapped]:
+// even outputs copy a knot, odd outputs take the midpoint of two neighbouring
+// knots (wrapping at the end), and every output gains its level-s knot value.
+void refineAndAdd(float* __restrict dst, const float* __restrict knots, int n,
+                  const float* __restrict c, float s) {
+    const int last = 2 * n - 1;
+    dst[0] = knots[0] + s * c[last];
+    int m = 0;
+    for (; m + kBlock < n; m += kBlock) {
+        for (int t = 0; t < kBlock; ++t) {
+            dst[2 * (m + t) + 1] = 0.5f * (knots[m + t] + knots[m + t + 1]) + s * c[2 * (m + t)];
+            dst[2 * (m + t) + 2] = knots[m + t + 1] + s * c[2 * (m + t) + 1];
+        }
+    }
+    for (; m + 1 < n; ++m) {
+        dst[2 * m + 1] = 0.5f * (knots[m] + knots[m + 1]) + s * c[2 * m];
+        dst[2 * m + 2] = knots[m + 1] + s * c[2 * m + 1];
+    }
+    dst[last] = 0.5f * (knots[n - 1] + knots[0]) + s * c[last - 1];
+}
+
+// row[i] = min(row[i] * k, largest float below 1).
+void normaliseRow(float* __restrict row, float k, int n) {
+    int i = 0;
+    for (; i + kBlock <= n; i += kBlock) {
+        for (int t = 0; t < kBlock; ++t) {
+            const float v = row[i + t] * k;
+            row[i + t] = v < kBelowOne ? v : kBelowOne;
+        }
+    }
+    for (; i < n; ++i) {
+        const float v = row[i] * k;
+        row[i] = v < kBelowOne ? v : kBelowOne;
+    }
+}
+
+// Fills output slices z in [z0, z1).
+void turbulenceSlab(const TurbulenceJob& job, Scratch& scratch, int z0, int z1, float* outValues) {
+    const NoiseVolume& r = *job.random;
+    const std::size_t w = static_cast<std::size_t>(r.width);
+    const std::size_t sliceFloats = w * static_cast<std::size_t>(r.height);
+    const float* rv = r.values.data();
+    PlaneView* views = scratch.views.data();
+    float* knotsBuf = scratch.knots.data();
+    float* rowBuf = scratch.row.data();
+
+    for (int z = z0; z < z1; ++z) {
+        // z: one interpolated lattice plane per level.
+        for (std::size_t li = 0; li < job.levels.size(); ++li) {
+            const Level& lv = job.levels[li];
+            const AxisTap tz = axisTap(z, lv.s, r.depth);
+            const float* pkPrev = rv + sliceFloats * static_cast<std::size_t>(tz.iPrev);
+            if (tz.frac == 0.0f) {
+                views[li] = PlaneView{pkPrev, w};
+                continue;
+            }
+            const float* pk = rv + sliceFloats * static_cast<std::size_t>(tz.i);
+            const float fz = tz.frac, gz = 1.0f - tz.frac;
+            float* plane = scratch.planes.data() + lv.planeOffset;
+            for (int j = 0; j < lv.ly; ++j) {
+                lerpRow(plane + static_cast<std::ptrdiff_t>(j) * lv.lx,
+                        pk + w * static_cast<std::size_t>(j),
+                        pkPrev + w * static_cast<std::size_t>(j), fz, gz, lv.lx);
+            }
+            views[li] = PlaneView{plane, static_cast<std::size_t>(lv.lx)};
+        }
+
+        float* outSlice = outValues + sliceFloats * static_cast<std::size_t>(z);
+        for (int y = 0; y < r.height; ++y) {
+            float* out = outSlice + w * static_cast<std::size_t>(y);
+            const float* knots = nullptr;
+            for (std::size_t li = 0; li < job.levels.size(); ++li) {
+                const Level& lv = job.levels[li];
+                // y: one interpolated lattice row c of this level.
+                const AxisTap ty = axisTap(y, lv.s, r.height);
+                const PlaneView& pv = views[li];
+                const float* b = pv.data + pv.rowStride * static_cast<std::size_t>(ty.iPrev);
+                const float* c = b;
+                if (ty.frac != 0.0f) {
+                    const float* a = pv.data + pv.rowStride * static_cast<std::size_t>(ty.i);
+                    lerpRow(rowBuf, a, b, ty.frac, 1.0f - ty.frac, lv.lx);
+                    c = rowBuf;
+                }
+                // x: refine the pyramid row and add this level's knots.
+                const bool finest = li + 1 == job.levels.size();
+                float* dst = finest ? out : (knots == knotsBuf ? knotsBuf + w : knotsBuf);
+                const float s = static_cast<float>(lv.s);
+                if (knots == nullptr) {
+                    firstKnots(dst, c, s, lv.lx);
+                } else {
+                    refineAndAdd(dst, knots, lv.lx / 2, c, s);
+                }
+                knots = dst;
+            }
+            // Every term is >= 0 and the weights sum to (2Z-1)/(2Z) of values below
+            // 1, so the sum stays below 1 by a margin of at least 1/(2Z) >= 2^-9,
+            // far more than float rounding. Clamp below 1 anyway, defensively.
+            normaliseRow(out, job.normalise, r.width);
+        }
+    }
+}
+
+}  // namespace
+
+void checkNoiseSize(NoiseSize size) {
+    checkAxis("width", size.width);
+    checkAxis("height", size.height);
+    checkAxis("depth", size.depth);
+}
+
+void checkNoiseZoom(NoiseSize size, int zoom) {
+    checkNoiseSize(size);
+    const int limit = std::min({size.width, size.height, size.depth});
+    if (zoom < 1 || zoom > limit || !isPowerOfTwo(zoom)) {
+        throw std::invalid_argument(
+            "noise: zoom " + std::to_string(zoom) +
+            " is not a power of two in 1..min(width, height, depth) = " + std::to_string(limit));
+    }
+}
+
+void checkNoiseVolume(const NoiseVolume& volume) {
+    const NoiseSize size = volume.size();
+    checkNoiseSize(size);
+    if (volume.values.size() != texelCount(size)) {
+        throw std::invalid_argument("noise: volume " + std::to_string(size.width) + "x" +
+                                    std::to_string(size.height) + "x" + std::to_string(size.depth) +
+                                    " holds " + std::to_string(volume.values.size()) +
+                                    " values, expected " + std::to_string(texelCount(size)));
+    }
+}
+
+NoiseVolume randomVolume(NoiseSize size, std::uint32_t seed) {
+    checkNoiseSize(size);
+    NoiseVolume v;
+    v.width = size.width;
+    v.height = size.height;
+    v.depth = size.depth;
+    v.values.resize(texelCount(size));
+    std::mt19937 gen(seed);
+    // Storage order is x fastest, then y, then z: exactly the draw order.
+    for (float& value : v.values) {
+        // A 24-bit integer divided by 2^24: exact in float, in [0, 1).
+        value = static_cast<float>(gen() >> 8) * (1.0f / 16777216.0f);
+    }
+    return v;
+}
+
+NoiseVolume blockVolume(const NoiseVolume& random, int zoom) {
+    checkNoiseVolume(random);
+    checkNoiseZoom(random.size(), zoom);
+    NoiseVolume out = emptyLike(random);
+    for (int z = 0; z < random.depth; ++z) {
+        for (int y = 0; y < random.height; ++y) {
+            for (int x = 0; x < random.width; ++x) {
+                out.at(x, y, z) = random.at(x / zoom, y / zoom, z / zoom);
+            }
+        }
+    }
+    return out;
+}
+
+NoiseVolume smoothVolume(const NoiseVolume& random, int zoom) {
+    checkNoiseVolume(random);
+    checkNoiseZoom(random.size(), zoom);
+    NoiseVolume out = emptyLike(random);
+    for (int z = 0; z < random.depth; ++z) {
+        const AxisTap tz = axisTap(z, zoom, random.depth);
+        for (int y = 0; y < random.height; ++y) {
+            const AxisTap ty = axisTap(y, zoom, random.height);
+            for (int x = 0; x < random.width; ++x) {
+                const AxisTap tx = axisTap(x, zoom, random.width);
+                const float gx = 1.0f - tx.frac, gy = 1.0f - ty.frac, gz = 1.0f - tz.frac;
+                float v = 0.0f;
+                v += tx.frac * ty.frac * tz.frac * random.at(tx.i, ty.i, tz.i);
+                v += gx * ty.frac * tz.frac * random.at(tx.iPrev, ty.i, tz.i);
+                v += tx.frac * gy * tz.frac * random.at(tx.i, ty.iPrev, tz.i);
+                v += gx * gy * tz.frac * random.at(tx.iPrev, ty.iPrev, tz.i);
+                v += tx.frac * ty.frac * gz * random.at(tx.i, ty.i, tz.iPrev);
+                v += gx * ty.frac * gz * random.at(tx.iPrev, ty.i, tz.iPrev);
+                v += tx.frac * gy * gz * random.at(tx.i, ty.iPrev, tz.iPrev);
+                v += gx * gy * gz * random.at(tx.iPrev, ty.iPrev, tz.iPrev);
+                out.at(x, y, z) = v;
+            }
+        }
+    }
+    return out;
+}
+
+NoiseVolume turbulenceVolume(const NoiseVolume& random, int zoom, int threads) {
+    NoiseVolume out;
+    fillTurbulence(random, zoom, out, threads);
+    return out;
+}
+
+void fillTurbulence(const NoiseVolume& random, int zoom, NoiseVolume& out, int threads) {
+    checkNoiseVolume(random);
+    checkNoiseZoom(random.size(), zoom);
+    if (&out == &random) {
+        throw std::invalid_argument("noise: fillTurbulence output must not be its input");
+    }
+
+    TurbulenceJob job;
+    job.random = &random;
+    job.normalise = 1.0f / (2.0f * static_cast<float>(zoom));
+    job.planeFloats = 0;
+    for (int s = zoom; s >= 1; s /= 2) {
+        const Level lv{s, random.width / s, random.height / s, job.planeFloats};
+        // At s = 1 every frac is 0, so that level's plane is always read in place.
+        if (s > 1) {
+            job.planeFloats += static_cast<std::size_t>(lv.lx) * static_cast<std::size_t>(lv.ly);
+        }
+        job.levels.push_back(lv);
+    }
+
+    int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+    workers = std::clamp(workers, 1, random.depth);
+
+    std::vector<Scratch> scratch(static_cast<std::size_t>(workers));
+    for (Scratch& sc : scratch) {
+        sc.planes.resize(job.planeFloats);
+        sc.row.resize(static_cast<std::size_t>(random.width));
+        sc.knots.resize(2 * static_cast<std::size_t>(random.width));
+        sc.views.resize(job.levels.size());
+    }
+
+    out.values.resize(random.values.size());  // keeps the storage when already that size
+    out.width = random.width;
+    out.height = random.height;
+    out.depth = random.depth;
+    float* outValues = out.values.data();
+    auto slabBegin = [&](int worker) { return random.depth * worker / workers; };
+
+    // Worker 0 runs on the calling thread. If a thread cannot be started, its
+    // slab runs here too, so the result is complete either way.
+    std::vector<std::thread> pool;
+    std::vector<int> inlineSlabs;
+    pool.reserve(static_cast<std::size_t>(workers));         // no reallocation once threads run
+    inlineSlabs.reserve(static_cast<std::size_t>(workers));  // push_back below cannot throw
+    inlineSlabs.push_back(0);
+    for (int wk = 1; wk < workers; ++wk) {
+        try {
+            pool.emplace_back(turbulenceSlab, std::cref(job),
+                              std::ref(scratch[static_cast<std::size_t>(wk)]), slabBegin(wk),
+                              slabBegin(wk + 1), outValues);
+        } catch (const std::system_error&) {
+            inlineSlabs.push_back(wk);
+        }
+    }
+    for (int wk : inlineSlabs) {
+        turbulenceSlab(job, scratch[0], slabBegin(wk), slabBegin(wk + 1), outValues);
+    }
+    for (std::thread& t : pool) {
+        t.join();
+    }
+}
+
+NoiseVolume turbulenceVolume(NoiseSize size, std::uint32_t seed, int zoom) {
+    checkNoiseZoom(size, zoom);
+    return turbulenceVolume(randomVolume(size, seed), zoom);
+}
+
+}  // namespace water

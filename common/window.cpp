@@ -4,7 +4,10 @@
 
 #include <GLFW/glfw3.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 namespace water {
 namespace {
@@ -49,7 +52,16 @@ std::string glVersionLine() {
 
 Window::Window(int width, int height, const std::string& title, bool visible) {
     glfwSetErrorCallback(onGlfwError);
-    if (glfwInit() != GLFW_TRUE) {
+    // A display server under load (e.g. Xvfb with tests starting in parallel) can refuse a
+    // connection for a moment: try a few times before giving up.
+    bool initialised = glfwInit() == GLFW_TRUE;
+    const bool haveDisplay =
+        std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr;
+    for (int attempt = 0; !initialised && haveDisplay && attempt < 5; ++attempt) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100 << attempt));
+        initialised = glfwInit() == GLFW_TRUE;
+    }
+    if (!initialised) {
         throw std::runtime_error("cannot open a window: " + lastGlfwError() +
                                  ". Without a display, run under xvfb-run -a");
     }

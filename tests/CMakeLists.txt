@@ -22,6 +22,7 @@ add_executable(gl_tests
     main.cpp
     gl/gl_context.cpp
     gl/test_parity_lighting.cpp
+    gl/test_parity_water.cpp
     gl/test_shader_errors.cpp)
 target_include_directories(gl_tests PRIVATE gl)
 target_link_libraries(gl_tests PRIVATE water_common Catch2::Catch2 water_warnings)
@@ -50,6 +51,8 @@ endfunction()
 
 water_golden_test(01_ads_lighting front)
 water_golden_test(01_ads_lighting side)
+water_golden_test(02_reflection_refraction above)
+water_golden_test(02_reflection_refraction below)
 
 # Command-line and bad-input tests: run a chapter, check its exit status and its message.
 # water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>] [NO_FILE <path>]
@@ -107,3 +110,15 @@ water_cli_test(NAME "benchmark" GL EXIT 0 OUTPUT "frame \\(CPU\\).*scene \\(GPU\
     ARGS --headless --size 320x180 --benchmark 5)
 water_cli_test(NAME "tiny and huge sizes" GL EXIT 0 ARGS --headless --size 1x1 --frames 2)
 water_cli_test(NAME "ui headless" GL EXIT 0 ARGS --headless --size 640x360 --ui --frames 2)
+
+# Chapter 02: the water views, and framebuffers at extreme sizes.
+water_cli_test(NAME "02 unknown view" CHAPTER 02_reflection_refraction EXIT 2
+    OUTPUT "'--view sideways'.*above, below" ARGS --view sideways)
+water_cli_test(NAME "02 size 1x1" CHAPTER 02_reflection_refraction GL EXIT 0
+    ARGS --headless --size 1x1 --frames 2)
+water_cli_test(NAME "02 size 64x64 below" CHAPTER 02_reflection_refraction GL EXIT 0
+    ARGS --headless --size 64x64 --view below --frames 2)
+water_cli_test(NAME "02 size 1920x1080" CHAPTER 02_reflection_refraction GL EXIT 0
+    ARGS --headless --size 1920x1080 --set reflection.scale=0.25)
+water_cli_test(NAME "02 insets off" CHAPTER 02_reflection_refraction GL EXIT 0
+    ARGS --headless --size 320x180 --set debug.insets=off --set water.height=-0.5)

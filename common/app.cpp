@@ -251,12 +251,10 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     SetupContext setupContext{shaders, options};
     chapter.setup(setupContext);
 
-    std::unique_ptr<UiLayer> ui;
-    const bool uiAvailable = !headless || options.ui;
-    if (uiAvailable) {
-        ui = std::make_unique<UiLayer>(window->handle());
-    }
-    bool showUi = uiAvailable;
+    // The UI layer draws the panel (in a window, or headless with --ui) and the chapter's
+    // overlay labels (in every frame).
+    const UiLayer ui(window->handle());
+    bool showUi = !headless || options.ui;
     long uiFrames = 0;
 
     // Headless frames go into an offscreen framebuffer of --size; windowed ones to the window.
@@ -317,8 +315,8 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
                 showUi = !showUi;
             }
             f1WasDown = f1Down;
-            driveCamera(window->handle(), camera, input, frame.deltaTime,
-                        showUi && ui->wantsMouse(), showUi && ui->wantsKeyboard(), lastMouse);
+            driveCamera(window->handle(), camera, input, frame.deltaTime, showUi && ui.wantsMouse(),
+                        showUi && ui.wantsKeyboard(), lastMouse);
             if (clock - lastReloadCheck > 0.5) {
                 shaders.reloadChanged();
                 lastReloadCheck = clock;
@@ -333,7 +331,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         frame.bindTarget();
         chapter.render(frame, timer);
 
-        if (showUi && ui) {
+        {
             auto scope = timer.pass("ui");
             frame.bindTarget();
             const PanelInfo panel{info.title,
@@ -346,14 +344,17 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
             // ImGui sizes a new window in its first frame and shows it from the second: a
             // single headless frame builds one frame to throw away first.
             for (int pass = (uiFrames++ == 0 && headless) ? 0 : 1; pass < 2; ++pass) {
-                ui->beginFrame(frame.width, frame.height, headless);
-                drawChapterPanel(panel, params, timer);
-                chapter.ui();
+                ui.beginFrame(frame.width, frame.height, headless);
+                chapter.overlay(frame);
+                if (showUi) {
+                    drawChapterPanel(panel, params, timer);
+                    chapter.ui();
+                }
                 if (pass == 0) {
-                    ui->discardFrame();
+                    ui.discardFrame();
                 }
             }
-            ui->endFrame();
+            ui.endFrame();
         }
 
         checkGlErrors(diagnostics, frameIndex);

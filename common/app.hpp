@@ -67,6 +67,9 @@ class Chapter {
     virtual void render(const Frame& frame, GpuTimer& timer) = 0;
     // Extra ImGui widgets below the parameter panel (optional).
     virtual void ui() {}
+    // Labels drawn over the image in every frame, headless ones included (optional; use
+    // ImGui::GetForegroundDrawList()).
+    virtual void overlay(const Frame& frame) { (void)frame; }
 };
 
 using ChapterFactory = std::function<std::unique_ptr<Chapter>()>;

@@ -65,8 +65,10 @@ void Texture::setSampling(GLenum filter, GLenum wrap) const {
     glBindTexture(target_, id());
     const GLint minFilter = static_cast<GLint>(filter);
     glTexParameteri(target_, GL_TEXTURE_MIN_FILTER, minFilter);
-    glTexParameteri(target_, GL_TEXTURE_MAG_FILTER,
-                    static_cast<GLint>(filter == GL_LINEAR_MIPMAP_LINEAR ? GL_LINEAR : filter));
+    // Magnification has no mipmaps: it takes the nearest or linear part of the filter.
+    const bool nearest = filter == GL_NEAREST || filter == GL_NEAREST_MIPMAP_NEAREST ||
+                         filter == GL_NEAREST_MIPMAP_LINEAR;
+    glTexParameteri(target_, GL_TEXTURE_MAG_FILTER, nearest ? GL_NEAREST : GL_LINEAR);
     glTexParameteri(target_, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap));
     glTexParameteri(target_, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
     if (target_ == GL_TEXTURE_3D || target_ == GL_TEXTURE_CUBE_MAP) {

@@ -112,6 +112,35 @@ PoolScene::PoolScene() {
                       materialPreset("pearl"), nullptr, glm::vec2(1.0f)});
 }
 
+void PoolScene::drawWorld(const Program& solids, const Program& sky, const WorldView& world) const {
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+
+    solids.use();
+    solids.set("view", world.view);
+    solids.set("projection", world.projection);
+    solids.set("cameraPosition", world.eye);
+    solids.set("clipPlane", world.clipPlane);
+    solids.set("sun.direction", poolSunDirection());
+    solids.set("tiles", 1);
+    drawSolids(solids);
+
+    // The sky last, at the far plane (depth 1), only where nothing nearer was drawn.
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_CULL_FACE);
+    sky.use();
+    sky.set("view", world.view);
+    sky.set("projection", world.projection);
+    sky.set("cameraPosition", world.eye);
+    sky.set("clipPlane", world.clipPlane);
+    sky.set("skyBox", 0);
+    drawSky();
+    glEnable(GL_CULL_FACE);
+    glDepthFunc(GL_LESS);
+}
+
 void PoolScene::drawSky() const {
     sky_.bind(0);
     skyCube_->draw();

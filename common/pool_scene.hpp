@@ -28,9 +28,24 @@ struct PoolLayout {
 // The sun: a directional light, also drawn in the sky.
 glm::vec3 poolSunDirection();  // unit, towards the sun
 
+// How one pass sees the world: the camera's matrices and position, and the clip plane that
+// keeps one side of the water (w = 1 with a zero normal keeps everything).
+struct WorldView {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::vec3 eye;
+    glm::vec4 clipPlane{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
 class PoolScene {
   public:
     PoolScene();
+
+    // Clears the bound framebuffer and draws every solid with `solids`, then the sky with
+    // `sky` where nothing nearer was drawn. Sets the uniforms view, projection,
+    // cameraPosition, clipPlane, sun.direction, tiles and skyBox; the chapter sets its own
+    // parameters on both programs first.
+    void drawWorld(const Program& solids, const Program& sky, const WorldView& world) const;
 
     // Draws the sky cube around the camera with `program` (which reads `skyBox`, unit 0).
     void drawSky() const;

@@ -26,7 +26,7 @@ UiLayer::~UiLayer() {
     ImGui::DestroyContext();
 }
 
-void UiLayer::beginFrame(int width, int height, bool overrideDisplaySize) {
+void UiLayer::beginFrame(int width, int height, bool overrideDisplaySize) const {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (overrideDisplaySize) {
@@ -38,12 +38,14 @@ void UiLayer::beginFrame(int width, int height, bool overrideDisplaySize) {
     ImGui::NewFrame();
 }
 
-void UiLayer::endFrame() {
+void UiLayer::endFrame() const {
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void UiLayer::discardFrame() { ImGui::EndFrame(); }
+void UiLayer::discardFrame() const {
+    ImGui::EndFrame();
+}
 
 bool UiLayer::wantsMouse() const {
     return ImGui::GetIO().WantCaptureMouse;

@@ -30,9 +30,9 @@ class UiLayer {
 
     // Starts a UI frame for a target of the given size (headless targets differ from the
     // window). Returns whether the UI wants the mouse / keyboard (then the camera leaves them).
-    void beginFrame(int width, int height, bool overrideDisplaySize);
-    void endFrame();      // draws into the currently bound framebuffer
-    void discardFrame();  // ends the frame without drawing it
+    void beginFrame(int width, int height, bool overrideDisplaySize) const;
+    void endFrame() const;      // draws into the currently bound framebuffer
+    void discardFrame() const;  // ends the frame without drawing it
     bool wantsMouse() const;
     bool wantsKeyboard() const;
 };

@@ -88,21 +88,21 @@ class ReflectionRefraction : public water::Chapter {
             reflection_->bind();
             // A mirror flips the winding of every triangle: front faces become clockwise.
             glFrontFace(GL_CW);
-            drawWorld(water::reflectedView(frame.view, water_.height), frame.projection,
-                      water::mirrorPoint(eye, water_.height), cameraSide);
+            drawWorld({water::reflectedView(frame.view, water_.height), frame.projection,
+                       water::mirrorPoint(eye, water_.height), cameraSide});
             glFrontFace(GL_CCW);
         }
         {
             auto pass = timer.pass("refraction");
             refraction_->bind();
-            drawWorld(frame.view, frame.projection, eye, farSide);
+            drawWorld({frame.view, frame.projection, eye, farSide});
         }
         glDisable(GL_CLIP_DISTANCE0);
 
         frame.bindTarget();
         {
             auto pass = timer.pass("scene");
-            drawWorld(frame.view, frame.projection, eye, glm::vec4(0, 0, 0, 1));
+            drawWorld({frame.view, frame.projection, eye});
         }
         {
             auto pass = timer.pass("water");
@@ -130,36 +130,11 @@ class ReflectionRefraction : public water::Chapter {
     }
 
   private:
-    // The sky and every solid, seen with `view`, clipped by `clipPlane`.
-    void drawWorld(const glm::mat4& view, const glm::mat4& projection, glm::vec3 eye,
-                   glm::vec4 clipPlane) const {
-        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glEnable(GL_DEPTH_TEST);
-        glEnable(GL_CULL_FACE);
-
+    // The sky and every solid, as one pass sees them.
+    void drawWorld(const water::WorldView& world) const {
         scene_->use();
         scene_->setParams(*params_);
-        scene_->set("view", view);
-        scene_->set("projection", projection);
-        scene_->set("cameraPosition", eye);
-        scene_->set("clipPlane", clipPlane);
-        scene_->set("sun.direction", water::poolSunDirection());
-        scene_->set("tiles", 1);
-        pool_->drawSolids(*scene_);
-
-        // The sky last, at the far plane, only where nothing nearer was drawn.
-        glDepthFunc(GL_LEQUAL);
-        glDisable(GL_CULL_FACE);
-        sky_->use();
-        sky_->set("view", view);
-        sky_->set("projection", projection);
-        sky_->set("cameraPosition", eye);
-        sky_->set("clipPlane", clipPlane);
-        sky_->set("skyBox", 0);
-        pool_->drawSky();
-        glEnable(GL_CULL_FACE);
-        glDepthFunc(GL_LESS);
+        pool_->drawWorld(*scene_, *sky_, world);
     }
 
     struct Water {

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# Renders every image of the docs pages into docs/images/ with the chapter executables:
+#   scripts/render-docs.sh            builds the chapters that exist, then renders
+#   SKIP_BUILD=1 scripts/render-docs.sh   renders with the binaries already in build/bin/
+# Every image is one headless frame at a fixed time, so the same build on the same driver
+# gives the same files byte for byte. A chapter whose executable does not exist yet is
+# skipped. To add an image, add a line to the list below.
+set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+time_fixed=2    # seconds on the animation clock (the golden images use the same)
+out="$repo/docs/images"
+
+# chapter  output file          size     arguments after --headless --time --size
+# (thumb_NN.png, 320x180: the chapter's default view, for docs/README.md)
+images="
+01  thumb_01.png            320x180  --view front
+01  01_scene.png            640x360  --view front
+01  01_scene_side.png       640x360  --view side
+01  01_ambient.png          640x360  --set shading.terms=ambient
+01  01_diffuse.png          640x360  --set shading.terms=diffuse
+01  01_specular.png         640x360  --set shading.terms=specular
+01  01_specular_blinn.png   640x360  --set shading.terms=specular --set shading.model=blinn-phong
+01  01_specular_blinn_x1.png 640x360 --set shading.terms=specular --set shading.model=blinn-phong --set shading.blinnScale=1
+01  01_ui.png               960x540  --ui
+02  thumb_02.png            320x180
+03  thumb_03.png            320x180
+04  thumb_04.png            320x180
+05  thumb_05.png            320x180
+06  thumb_06.png            320x180
+07  thumb_07.png            320x180
+08  thumb_08.png            320x180
+"
+
+# The executable of chapter NN (build/bin/chNN_name), or nothing if it is not built.
+executable() {
+    local exe
+    for exe in "$build/bin/ch$1"_*; do
+        if [ -x "$exe" ]; then
+            echo "$exe"
+            return
+        fi
+    done
+}
+
+# Each chapter is built on its own: one that does not build is reported and its images are
+# skipped (an old binary of it is not used), and the script fails at the end.
+failed=""
+if [ "${SKIP_BUILD:-0}" != 1 ]; then
+    prepare
+    for dir in "$repo"/chapters/[0-9][0-9]_*/; do
+        [ -d "$dir" ] || continue
+        name="$(basename "$dir")"
+        if ! cmake --build "$build" --target "ch$name" -j 2; then
+            echo "render-docs: chapter $name does not build; its images are skipped" >&2
+            failed="$failed ${name:0:2}"
+        fi
+    done
+fi
+
+mkdir -p "$out"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+rendered=0
+skipped=""
+while read -r chapter file size args; do
+    case "$chapter" in "" | "#"*) continue ;; esac
+    case " $failed " in *" $chapter "*) continue ;; esac
+    exe="$(executable "$chapter")"
+    if [ -z "$exe" ]; then
+        case " $skipped " in *" $chapter "*) ;; *) skipped="$skipped $chapter" ;; esac
+        continue
+    fi
+    # shellcheck disable=SC2086 # the arguments are words on purpose
+    if ! with_display "$exe" --headless --time "$time_fixed" --size "$size" $args \
+        --screenshot "$tmp/$file" >/dev/null; then
+        echo "render-docs: docs/images/$file failed (the message above says why); kept the old one" >&2
+        case " $failed " in *" $chapter "*) ;; *) failed="$failed $chapter" ;; esac
+        continue
+    fi
+    mv "$tmp/$file" "$out/$file"  # only a complete image replaces the old one
+    echo "docs/images/$file  ($size, $(basename "$exe")${args:+ $args})"
+    rendered=$((rendered + 1))
+done <<<"$images"
+
+echo "rendered $rendered images into docs/images/"
+if [ -n "$skipped" ]; then
+    echo "skipped chapters not built yet:$skipped"
+fi
+if [ -n "$failed" ]; then
+    echo "render-docs: chapters that failed to build or render:$failed" >&2
+    exit 1
+fi

@@ -17,7 +17,6 @@ out="$repo/docs/images"
 images="
 01  thumb_01.png            320x180  --view front
 01  01_scene.png            640x360  --view front
-01  01_scene_side.png       640x360  --view side
 01  01_ambient.png          640x360  --set shading.terms=ambient
 01  01_diffuse.png          640x360  --set shading.terms=diffuse
 01  01_specular.png         640x360  --set shading.terms=specular

@@ -1,6 +1,7 @@
 #include "common/noise.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -82,7 +83,7 @@ AxisTap axisTap(int p, int s, int n) {
 //   row otherwise) the formula gives exactly the neighbour's value, so that
 //   plane or row is read in place instead of being blended.
 //
-// * The volume is split into z slabs, one per thread.
+// * The z slices are shared out over the threads (see fillTurbulence).
 //
 // Everything is in float; the result differs from the double-precision
 // literal reference by about 1e-7.
@@ -244,6 +245,28 @@ void turbulenceSlab(const TurbulenceJob& job, Scratch& scratch, int z0, int z1, 
     }
 }
 
+// Hands out output slices in z order; `ready` counts the slices that exist.
+struct SliceQueue {
+    std::atomic<int> next{0};
+    std::atomic<int> ready{0};
+    int depth = 0;
+};
+
+// Takes slices from the queue until there are none left.
+void turbulenceSlices(const TurbulenceJob& job, Scratch& scratch, SliceQueue& queue,
+                      float* outValues) {
+    for (;;) {
+        const int z = queue.next.fetch_add(1, std::memory_order_relaxed);
+        if (z >= queue.depth) {
+            return;
+        }
+        while (queue.ready.load(std::memory_order_acquire) <= z) {
+            std::this_thread::yield();
+        }
+        turbulenceSlab(job, scratch, z, z + 1, outValues);
+    }
+}
+
 }  // namespace
 
 void checkNoiseSize(NoiseSize size) {
@@ -367,32 +390,49 @@ void fillTurbulence(const NoiseVolume& random, int zoom, NoiseVolume& out, int t
         sc.views.resize(job.levels.size());
     }
 
-    out.values.resize(random.values.size());  // keeps the storage when already that size
+    // Slices are handed out one at a time, in z order, to whichever thread is
+    // free. A fresh 256^3 output costs about as much to allocate (zero-fill and
+    // page faults, single-threaded inside std::vector) as to compute, so the
+    // calling thread grows the vector slice by slice while the other threads
+    // already fill the slices that exist; then it computes slices too. Growing
+    // within the reserved capacity never reallocates, so `outValues` stays
+    // valid, and no thread touches a slice before it exists.
+    const std::size_t sliceFloats =
+        static_cast<std::size_t>(random.width) * static_cast<std::size_t>(random.height);
+    const bool grow = out.values.size() != random.values.size();
+    if (grow) {
+        out.width = out.height = out.depth = 0;  // consistent (empty) if reserve throws
+        out.values.clear();
+        out.values.reserve(random.values.size());
+        out.values.resize(sliceFloats);
+    }
     out.width = random.width;
     out.height = random.height;
     out.depth = random.depth;
     float* outValues = out.values.data();
-    auto slabBegin = [&](int worker) { return random.depth * worker / workers; };
 
-    // Worker 0 runs on the calling thread. If a thread cannot be started, its
-    // slab runs here too, so the result is complete either way.
+    SliceQueue queue;
+    queue.depth = random.depth;
+    queue.ready.store(grow ? 1 : random.depth, std::memory_order_release);
+
     std::vector<std::thread> pool;
-    std::vector<int> inlineSlabs;
-    pool.reserve(static_cast<std::size_t>(workers));         // no reallocation once threads run
-    inlineSlabs.reserve(static_cast<std::size_t>(workers));  // push_back below cannot throw
-    inlineSlabs.push_back(0);
+    pool.reserve(static_cast<std::size_t>(workers));  // no reallocation once threads run
     for (int wk = 1; wk < workers; ++wk) {
         try {
-            pool.emplace_back(turbulenceSlab, std::cref(job),
-                              std::ref(scratch[static_cast<std::size_t>(wk)]), slabBegin(wk),
-                              slabBegin(wk + 1), outValues);
+            pool.emplace_back(turbulenceSlices, std::cref(job),
+                              std::ref(scratch[static_cast<std::size_t>(wk)]), std::ref(queue),
+                              outValues);
         } catch (const std::system_error&) {
-            inlineSlabs.push_back(wk);
+            break;  // fewer threads: the calling thread takes up the slack below
         }
     }
-    for (int wk : inlineSlabs) {
-        turbulenceSlab(job, scratch[0], slabBegin(wk), slabBegin(wk + 1), outValues);
+    if (grow) {
+        for (int z = 1; z < random.depth; ++z) {
+            out.values.resize(sliceFloats * static_cast<std::size_t>(z + 1));
+            queue.ready.store(z + 1, std::memory_order_release);
+        }
     }
+    turbulenceSlices(job, scratch[0], queue, outValues);
     for (std::thread& t : pool) {
         t.join();
     }

@@ -71,15 +71,17 @@ NoiseVolume smoothVolume(const NoiseVolume& random, int zoom);
 
 // Stage 4: the turbulence sum, fast generator: per level the lattice is blended
 // once per slice along z and once per row along y, and the x interpolation of
-// all levels is merged into one coarse-to-fine pass (see noise.cpp). The volume
-// is split into z slabs over `threads` threads (0 = hardware_concurrency()).
+// all levels is merged into one coarse-to-fine pass (see noise.cpp). The z
+// slices are shared out over `threads` threads (0 = hardware_concurrency()).
 // Agrees with the literal per-texel formula to about 1e-7.
 NoiseVolume turbulenceVolume(const NoiseVolume& random, int zoom = kDefaultNoiseZoom,
                              int threads = 0);
 
 // The same into an existing volume, reusing out.values' storage when it already
-// holds the right number of values (allocating and zero-filling a fresh 256^3
-// output costs about as much as computing it). `out` must not be `random`.
+// holds the right number of values. Otherwise the output is allocated slice by
+// slice while the other threads already fill it; for 256^3 that allocation
+// (zero-fill and page faults) still takes longer than the computation itself.
+// `out` must not be `random`.
 void fillTurbulence(const NoiseVolume& random, int zoom, NoiseVolume& out, int threads = 0);
 
 // Convenience: randomVolume(size, seed) followed by turbulenceVolume(random, zoom).

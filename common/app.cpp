@@ -30,9 +30,12 @@ struct GlDiagnostics {
     std::string first;
 };
 
-void GLAPIENTRY onDebugMessage(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum severity,
+void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint /*id*/, GLenum severity,
                                GLsizei /*length*/, const GLchar* message, const void* user) {
     auto* diagnostics = static_cast<GlDiagnostics*>(const_cast<void*>(user));
+    if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
+        return;  // compile errors are reported by the shader loader, with file and line
+    }
     if (type == GL_DEBUG_TYPE_ERROR) {
         if (diagnostics->errors++ == 0) {
             diagnostics->first = std::string("OpenGL error: ") + message;
@@ -80,7 +83,8 @@ void onScroll(GLFWwindow* window, double /*dx*/, double dy) {
     static_cast<InputState*>(glfwGetWindowUserPointer(window))->scroll += dy;
 }
 
-// Orbit (left drag), zoom (wheel), move (WASD, Q/E down/up), roll (Z/C), Tab: orbit <-> fly.
+// Orbit (left drag), zoom (wheel), move (WASD, Q/E down/up), roll (Z/C), Shift: faster.
+// Tab switches between orbiting the target and flying (handled in the loop, on key press).
 void driveCamera(GLFWwindow* window, Camera& camera, InputState& input, double dt, bool uiHasMouse,
                  bool uiHasKeyboard, glm::dvec2& lastMouse) {
     glm::dvec2 mouse;
@@ -271,6 +275,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     glm::dvec2 lastMouse(0.0);
     glfwGetCursorPos(window->handle(), &lastMouse.x, &lastMouse.y);
     bool f1WasDown = false;
+    bool tabWasDown = false;
     double lastReloadCheck = 0.0;
     double previousTime = 0.0;
     double smoothedFrameMs = 0.0;
@@ -315,6 +320,12 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
                 showUi = !showUi;
             }
             f1WasDown = f1Down;
+            const bool tabDown = glfwGetKey(window->handle(), GLFW_KEY_TAB) == GLFW_PRESS;
+            if (tabDown && !tabWasDown && !(showUi && ui.wantsKeyboard())) {
+                camera.mode =
+                    camera.mode == Camera::Mode::Orbit ? Camera::Mode::Fly : Camera::Mode::Orbit;
+            }
+            tabWasDown = tabDown;
             driveCamera(window->handle(), camera, input, frame.deltaTime, showUi && ui.wantsMouse(),
                         showUi && ui.wantsKeyboard(), lastMouse);
             if (clock - lastReloadCheck > 0.5) {

@@ -1,6 +1,6 @@
 // ADS (ambient, diffuse, specular) lighting: the C++ twin of shaders/common/lighting.glsl.
 // Chapter 01 teaches it; every later chapter lights its scene with it. The GLSL versions are
-// tested against these functions on the real driver (tests/gl/test_parity.cpp).
+// tested against these functions on the real driver (tests/gl/test_parity_lighting.cpp).
 #pragma once
 
 #include <glm/vec3.hpp>

@@ -125,7 +125,8 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
     bool changed = false;
     if (ImGui::Begin(info.title.c_str())) {
         ImGui::TextWrapped("%s", info.summary.c_str());
-        ImGui::TextDisabled("Read: %s   (F1 hides this panel)", info.docsPage.c_str());
+        ImGui::TextDisabled("Read: %s", info.docsPage.c_str());
+        ImGui::TextDisabled("F1 hides this panel; Tab: orbit / fly");
         if (!info.shaderError.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
             ImGui::TextWrapped("Shader reload failed, the last good program stays:\n%s",
@@ -147,7 +148,11 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
             params.touch();
         }
         ImGui::Separator();
-        ImGui::Text("%.1f FPS, frame %.2f ms", info.fps, info.frameMs);
+        if (info.frameMs > 0.0) {
+            ImGui::Text("%.1f FPS, frame %.2f ms", info.fps, info.frameMs);
+        } else {
+            ImGui::TextDisabled("frame time: measured from the second frame on");
+        }
         for (const GpuTimer::PassTimes& pass : timer.passes()) {
             const double ms = timer.latest(pass.name);
             if (ms >= 0.0) {

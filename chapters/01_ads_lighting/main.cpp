@@ -171,19 +171,20 @@ class AdsLighting : public water::Chapter {
         mesh.draw();
     }
 
+    // Values come from declare(); the members only hold them.
     struct Light {
-        glm::vec3 color{1.0f};
-        float intensity = 1.0f;
-        glm::vec3 ambient{0.4f};
-        float height = 2.6f;
-        float radius = 3.0f;
-        float angle = 60.0f;
-        float speed = 30.0f;
+        glm::vec3 color{0.0f};
+        float intensity = 0.0f;
+        glm::vec3 ambient{0.0f};
+        float height = 0.0f;
+        float radius = 0.0f;
+        float angle = 0.0f;
+        float speed = 0.0f;
     } light_;
     struct Shading {
         int terms = 0;
         int model = 0;
-        float blinnScale = 4.0f;
+        float blinnScale = 0.0f;
     } shading_;
     int materials_[3] = {0, 0, 0};
     glm::vec3 lightPosition_{0.0f};

@@ -137,17 +137,18 @@ class ReflectionRefraction : public water::Chapter {
         pool_->drawWorld(*scene_, *sky_, world);
     }
 
+    // Values come from declare(); the members only hold them.
     struct Water {
         float height = 0.0f;
-        float reflectivity = 0.5f;
+        float reflectivity = 0.0f;
         glm::vec3 tint{0.0f};
         float tintStrength = 0.0f;
     } water_;
-    float clipOffset_ = 0.02f;
-    float reflectionScale_ = 0.5f;
-    bool showInsets_ = true;
-    glm::vec3 sunColor_{1.0f};
-    glm::vec3 sunAmbient_{0.5f};
+    float clipOffset_ = 0.0f;
+    float reflectionScale_ = 1.0f;
+    bool showInsets_ = false;
+    glm::vec3 sunColor_{0.0f};
+    glm::vec3 sunAmbient_{0.0f};
 
     const water::Params* params_ = nullptr;
     const water::Program* sky_ = nullptr;

@@ -7,12 +7,14 @@ add_library(water_math STATIC
     image.cpp
     lighting.cpp
     mesh_data.cpp
+    noise.cpp
+    nrrd.cpp
     params.cpp
     procedural.cpp
     shader_source.cpp
     water_math.cpp)
 target_include_directories(water_math PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(water_math PUBLIC glm::glm PRIVATE PkgConfig::STB water_warnings)
+target_link_libraries(water_math PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB water_warnings)
 target_compile_definitions(water_math PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 
 add_library(water_common STATIC

@@ -23,7 +23,12 @@ images="
 01  01_specular_blinn.png   640x360  --set shading.terms=specular --set shading.model=blinn-phong
 01  01_specular_blinn_x1.png 640x360 --set shading.terms=specular --set shading.model=blinn-phong --set shading.blinnScale=1
 01  01_ui.png               960x540  --ui
-02  thumb_02.png            320x180
+02  thumb_02.png            320x180  --set debug.insets=off
+02  02_above.png            640x360  --view above
+02  02_below.png            640x360  --view below
+02  02_above_reflection.png 640x360  --view above --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
+02  02_above_refraction.png 640x360  --view above --set water.reflectivity=0 --set water.tintStrength=0 --set debug.insets=off
+02  02_below_plain.png      640x360  --view below --set debug.insets=off
 03  thumb_03.png            320x180
 04  thumb_04.png            320x180
 05  thumb_05.png            320x180

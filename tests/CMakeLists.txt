@@ -10,6 +10,7 @@ add_executable(unit_tests
     test_image.cpp
     test_lighting.cpp
     test_mesh_data.cpp
+    test_noise.cpp
     test_params.cpp
     test_procedural.cpp
     test_shader_source.cpp

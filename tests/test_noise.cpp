@@ -219,7 +219,7 @@ TEST_CASE("smooth: a point worked out by hand", "[noise]") {
     CHECK(s.at(0, 0, 0) == 0.5f);
 }
 
-TEST_CASE("smooth: lattice points take the neighbour's value; matches the reference", "[noise]") {
+TEST_CASE("smooth: lattice points take the neighbour's value and match the reference", "[noise]") {
     const NoiseVolume r = water::randomVolume(NoiseSize{16, 32, 64}, 11);
     for (int zoom : {1, 2, 8, 16}) {
         CAPTURE(zoom);
@@ -356,7 +356,7 @@ TEST_CASE("turbulence: thread count does not change the result", "[noise]") {
     CHECK_THROWS_AS(water::fillTurbulence(out, 8, out), std::invalid_argument);
 }
 
-TEST_CASE("turbulence: all values in [0, 1)", "[noise]") {
+TEST_CASE("turbulence: all values from 0 up to but not including 1", "[noise]") {
     for (int zoom : {1, 2, 8, 16}) {
         for (std::uint32_t seed : {1u, 42u}) {
             CAPTURE(zoom, seed);

@@ -212,7 +212,7 @@ TEST_CASE("clip planes keep the right side with an overlap", "[water]") {
     REQUIRE(distance(below0, 2.2f) == Approx(-0.2f));  // just above: clipped
 }
 
-TEST_CASE("projectedTexCoord maps the frustum to [0,1]^2", "[water]") {
+TEST_CASE("projectedTexCoord maps the frustum to the unit square", "[water]") {
     // 90 deg vertical fov: tan(45) = 1, so at depth 5 the frustum spans y in
     // [-5, 5], and with aspect 2 x in [-10, 10]. P[0][0] = 1 / (2 * 1) = 0.5.
     const glm::mat4 proj = glm::perspective(glm::radians(90.0f), 2.0f, 0.1f, 100.0f);

@@ -1,2 +1,3 @@
 water_add_chapter(01_ads_lighting)
 water_add_chapter(02_reflection_refraction)
+water_add_chapter(03_noise)

@@ -22,13 +22,15 @@ add_library(water_common STATIC
     gl_objects.cpp
     gpu_timer.cpp
     mesh.cpp
+    noise_texture.cpp
     pool_scene.cpp
     shader.cpp
     ui.cpp
     window.cpp)
+# ImGui is public: chapters draw their own widgets and overlay labels with it.
 target_link_libraries(water_common
-    PUBLIC water_math glad OpenGL::GL
-    PRIVATE glfw PkgConfig::IMGUI water_warnings)
+    PUBLIC water_math glad OpenGL::GL PkgConfig::IMGUI
+    PRIVATE glfw water_warnings)
 # ImGui's headers are third-party: keep their warnings out of ours.
-target_include_directories(water_common SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_include_directories(water_common SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS})
 target_compile_definitions(water_common PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")

@@ -78,6 +78,13 @@ class Mt19937Blocks {
     std::uint32_t state_[kN];
 };
 
+void checkSliceIndex(const NoiseVolume& volume, int z) {
+    if (z < 0 || z >= volume.depth) {
+        throw std::invalid_argument("noise: slice " + std::to_string(z) + " is outside 0.." +
+                                    std::to_string(volume.depth - 1));
+    }
+}
+
 // Largest float below 1: the defensive upper clamp for turbulence.
 constexpr float kBelowOne = 0x1.fffffep-1f;
 
@@ -358,45 +365,70 @@ NoiseVolume randomVolume(NoiseSize size, std::uint32_t seed) {
     return v;
 }
 
-NoiseVolume blockVolume(const NoiseVolume& random, int zoom) {
+std::vector<float> blockSlice(const NoiseVolume& random, int zoom, int z) {
+    checkNoiseVolume(random);
+    checkNoiseZoom(random.size(), zoom);
+    checkSliceIndex(random, z);
+    std::vector<float> slice(static_cast<std::size_t>(random.width * random.height));
+    for (int y = 0; y < random.height; ++y) {
+        for (int x = 0; x < random.width; ++x) {
+            slice[static_cast<std::size_t>(x + random.width * y)] =
+                random.at(x / zoom, y / zoom, z / zoom);
+        }
+    }
+    return slice;
+}
+
+std::vector<float> smoothSlice(const NoiseVolume& random, int zoom, int z) {
+    checkNoiseVolume(random);
+    checkNoiseZoom(random.size(), zoom);
+    checkSliceIndex(random, z);
+    std::vector<float> slice(static_cast<std::size_t>(random.width * random.height));
+    const AxisTap tz = axisTap(z, zoom, random.depth);
+    for (int y = 0; y < random.height; ++y) {
+        const AxisTap ty = axisTap(y, zoom, random.height);
+        for (int x = 0; x < random.width; ++x) {
+            const AxisTap tx = axisTap(x, zoom, random.width);
+            const float gx = 1.0f - tx.frac, gy = 1.0f - ty.frac, gz = 1.0f - tz.frac;
+            float v = 0.0f;
+            v += tx.frac * ty.frac * tz.frac * random.at(tx.i, ty.i, tz.i);
+            v += gx * ty.frac * tz.frac * random.at(tx.iPrev, ty.i, tz.i);
+            v += tx.frac * gy * tz.frac * random.at(tx.i, ty.iPrev, tz.i);
+            v += gx * gy * tz.frac * random.at(tx.iPrev, ty.iPrev, tz.i);
+            v += tx.frac * ty.frac * gz * random.at(tx.i, ty.i, tz.iPrev);
+            v += gx * ty.frac * gz * random.at(tx.iPrev, ty.i, tz.iPrev);
+            v += tx.frac * gy * gz * random.at(tx.i, ty.iPrev, tz.iPrev);
+            v += gx * gy * gz * random.at(tx.iPrev, ty.iPrev, tz.iPrev);
+            slice[static_cast<std::size_t>(x + random.width * y)] = v;
+        }
+    }
+    return slice;
+}
+
+namespace {
+// A whole stage, slice by slice.
+template <typename SliceFunction>
+NoiseVolume stageVolume(const NoiseVolume& random, int zoom, SliceFunction sliceOf) {
     checkNoiseVolume(random);
     checkNoiseZoom(random.size(), zoom);
     NoiseVolume out = emptyLike(random);
+    const std::size_t sliceSize = static_cast<std::size_t>(random.width * random.height);
     for (int z = 0; z < random.depth; ++z) {
-        for (int y = 0; y < random.height; ++y) {
-            for (int x = 0; x < random.width; ++x) {
-                out.at(x, y, z) = random.at(x / zoom, y / zoom, z / zoom);
-            }
-        }
+        const std::vector<float> slice = sliceOf(random, zoom, z);
+        std::copy(slice.begin(), slice.end(),
+                  out.values.begin() +
+                      static_cast<std::ptrdiff_t>(sliceSize * static_cast<std::size_t>(z)));
     }
     return out;
 }
+}  // namespace
+
+NoiseVolume blockVolume(const NoiseVolume& random, int zoom) {
+    return stageVolume(random, zoom, blockSlice);
+}
 
 NoiseVolume smoothVolume(const NoiseVolume& random, int zoom) {
-    checkNoiseVolume(random);
-    checkNoiseZoom(random.size(), zoom);
-    NoiseVolume out = emptyLike(random);
-    for (int z = 0; z < random.depth; ++z) {
-        const AxisTap tz = axisTap(z, zoom, random.depth);
-        for (int y = 0; y < random.height; ++y) {
-            const AxisTap ty = axisTap(y, zoom, random.height);
-            for (int x = 0; x < random.width; ++x) {
-                const AxisTap tx = axisTap(x, zoom, random.width);
-                const float gx = 1.0f - tx.frac, gy = 1.0f - ty.frac, gz = 1.0f - tz.frac;
-                float v = 0.0f;
-                v += tx.frac * ty.frac * tz.frac * random.at(tx.i, ty.i, tz.i);
-                v += gx * ty.frac * tz.frac * random.at(tx.iPrev, ty.i, tz.i);
-                v += tx.frac * gy * tz.frac * random.at(tx.i, ty.iPrev, tz.i);
-                v += gx * gy * tz.frac * random.at(tx.iPrev, ty.iPrev, tz.i);
-                v += tx.frac * ty.frac * gz * random.at(tx.i, ty.i, tz.iPrev);
-                v += gx * ty.frac * gz * random.at(tx.iPrev, ty.i, tz.iPrev);
-                v += tx.frac * gy * gz * random.at(tx.i, ty.iPrev, tz.iPrev);
-                v += gx * gy * gz * random.at(tx.iPrev, ty.iPrev, tz.iPrev);
-                out.at(x, y, z) = v;
-            }
-        }
-    }
-    return out;
+    return stageVolume(random, zoom, smoothSlice);
 }
 
 NoiseVolume turbulenceVolume(const NoiseVolume& random, int zoom, int threads) {

@@ -69,6 +69,11 @@ NoiseVolume blockVolume(const NoiseVolume& random, int zoom);
 // Stage 3: trilinear zoom by `zoom`. Straightforward per-texel evaluation.
 NoiseVolume smoothVolume(const NoiseVolume& random, int zoom);
 
+// One z slice of stage 2 or 3 (width x height values, x fastest), for showing a stage
+// without computing its whole volume. Throws std::invalid_argument on a bad zoom or slice.
+std::vector<float> blockSlice(const NoiseVolume& random, int zoom, int z);
+std::vector<float> smoothSlice(const NoiseVolume& random, int zoom, int z);
+
 // Stage 4: the turbulence sum, fast generator: per level the lattice is blended
 // once per slice along z and once per row along y, and the x interpolation of
 // all levels is merged into one coarse-to-fine pass (see noise.cpp). The z

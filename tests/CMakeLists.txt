@@ -24,6 +24,7 @@ add_executable(gl_tests
     gl/gl_context.cpp
     gl/test_parity_lighting.cpp
     gl/test_parity_water.cpp
+    gl/test_noise_texture.cpp
     gl/test_shader_errors.cpp)
 target_include_directories(gl_tests PRIVATE gl)
 target_link_libraries(gl_tests PRIVATE water_common Catch2::Catch2 water_warnings)
@@ -54,6 +55,8 @@ water_golden_test(01_ads_lighting front)
 water_golden_test(01_ads_lighting side)
 water_golden_test(02_reflection_refraction above)
 water_golden_test(02_reflection_refraction below)
+water_golden_test(03_noise above)
+water_golden_test(03_noise below)
 
 # Command-line and bad-input tests: run a chapter, check its exit status and its message.
 # water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>] [NO_FILE <path>]
@@ -123,3 +126,26 @@ water_cli_test(NAME "02 size 1920x1080" CHAPTER 02_reflection_refraction GL EXIT
     ARGS --headless --size 1920x1080 --set reflection.scale=0.25)
 water_cli_test(NAME "02 insets off" CHAPTER 02_reflection_refraction GL EXIT 0
     ARGS --headless --size 320x180 --set debug.insets=off --set water.height=-0.5)
+
+# Chapter 03: the noise volume's export, checked by an independent implementation.
+find_program(WATER_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME "noise: exported volume matches an independent implementation"
+    COMMAND ${CMAKE_COMMAND}
+        -DCHAPTER=$<TARGET_FILE:ch03_noise>
+        -DPYTHON=${WATER_PYTHON3}
+        -DORACLE=${CMAKE_CURRENT_SOURCE_DIR}/tools/noise_oracle.py
+        -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/noise_32.nrrd
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/noise_export_test.cmake)
+set_tests_properties("noise: exported volume matches an independent implementation"
+    PROPERTIES LABELS "gl;cli")
+water_cli_test(NAME "03 export to an unwritable path" CHAPTER 03_noise GL EXIT 1
+    OUTPUT "/nonexistent-dir/n.nrrd" NO_FILE /nonexistent-dir/n.nrrd
+    ARGS --headless --set noise.size=16 --set noise.zoom=4 --export-noise /nonexistent-dir/n.nrrd)
+water_cli_test(NAME "03 export without a file" CHAPTER 03_noise EXIT 2
+    OUTPUT "missing value for '--export-noise'" ARGS --export-noise)
+water_cli_test(NAME "03 size not a power of two" CHAPTER 03_noise EXIT 2
+    OUTPUT "noise.size.*power of two" ARGS --set noise.size=48)
+water_cli_test(NAME "03 zoom larger than the volume" CHAPTER 03_noise GL EXIT 0
+    ARGS --headless --size 320x180 --set noise.size=16 --set noise.zoom=64)
+water_cli_test(NAME "03 export flag only in chapter 03" EXIT 2
+    OUTPUT "unknown argument '--export-noise'" ARGS --export-noise n.nrrd)

@@ -19,8 +19,10 @@ std::string shaderRoot() {
     return WATER_SHADER_DIR;
 }
 
-std::vector<glm::vec4> evaluateGlsl(const std::string& include, const std::string& body,
-                                    const std::vector<std::vector<glm::vec4>>& inputs) {
+std::vector<glm::vec4> evaluateGlsl(
+    const std::string& include, const std::string& body,
+    const std::vector<std::vector<glm::vec4>>& inputs, const std::string& declarations,
+    const std::function<void(const Program&, int firstFreeUnit)>& bind) {
     requireGlContext();
     if (inputs.empty() || inputs.front().empty()) {
         throw std::invalid_argument("evaluateGlsl needs at least one input case");
@@ -33,7 +35,9 @@ std::vector<glm::vec4> evaluateGlsl(const std::string& include, const std::strin
     for (std::size_t k = 0; k < inputs.size(); ++k) {
         fragment += "uniform sampler2D input" + std::to_string(k) + ";\n";
     }
-    fragment += "out vec4 fragResult;\nvoid main() {\n    ivec2 texel = ivec2(gl_FragCoord.xy);\n";
+    fragment +=
+        declarations +
+        "\nout vec4 fragResult;\nvoid main() {\n    ivec2 texel = ivec2(gl_FragCoord.xy);\n";
     for (std::size_t k = 0; k < inputs.size(); ++k) {
         fragment += "    vec4 in" + std::to_string(k) + " = texelFetch(input" + std::to_string(k) +
                     ", texel, 0);\n";
@@ -61,6 +65,9 @@ std::vector<glm::vec4> evaluateGlsl(const std::string& include, const std::strin
     for (std::size_t k = 0; k < textures.size(); ++k) {
         textures[k].bind(static_cast<int>(k));
         program.set("input" + std::to_string(k), static_cast<int>(k));
+    }
+    if (bind) {
+        bind(program, static_cast<int>(textures.size()));
     }
     const FullscreenTriangle triangle;
     triangle.draw();

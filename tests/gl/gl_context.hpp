@@ -6,6 +6,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,11 @@ std::string shaderRoot();
 // case i (the shader reads it as `in0`, `in1`, ...); `body` computes `vec4 result`. The
 // shader includes `include` (e.g. "common/lighting.glsl") first. Returns one vec4 per case,
 // rendered into a float texture and read back.
-std::vector<glm::vec4> evaluateGlsl(const std::string& include, const std::string& body,
-                                    const std::vector<std::vector<glm::vec4>>& inputs);
+// `declarations` go before main() (e.g. a sampler); `bind` is called with the program in use
+// and the first free texture unit, to bind what they need.
+std::vector<glm::vec4> evaluateGlsl(
+    const std::string& include, const std::string& body,
+    const std::vector<std::vector<glm::vec4>>& inputs, const std::string& declarations = "",
+    const std::function<void(const Program&, int firstFreeUnit)>& bind = {});
 
 }  // namespace water::test

@@ -45,9 +45,8 @@ TEST_CASE("GLSL clip distances keep the same side as the C++ planes", "[parity][
             }
         }
     }
-    const auto gpu = test::evaluateGlsl("common/water.glsl",
-                                        "result = vec4(clipDistance(in0, in1.xyz));",
-                                        {planes, points});
+    const auto gpu = test::evaluateGlsl(
+        "common/water.glsl", "result = vec4(clipDistance(in0, in1.xyz));", {planes, points});
     for (std::size_t i = 0; i < gpu.size(); ++i) {
         const float cpu = glm::dot(planes[i], glm::vec4(glm::vec3(points[i]), 1.0f));
         CHECK(gpu[i].x == Approx(cpu).margin(1e-6));

@@ -95,7 +95,7 @@ Texture makeTexture2D(int width, int height, int channels, const void* pixels, G
     if (mipmaps) {
         glGenerateMipmap(GL_TEXTURE_2D);
     }
-    texture.setSampling(mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_REPEAT);
+    texture.setSampling(mipmaps ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_REPEAT);
     return texture;
 }
 

@@ -151,13 +151,14 @@ class Noise : public water::Chapter {
             refraction_->bind();
             drawWorld({frame.view, frame.projection, eye, farSide});
         }
-        glDisable(GL_CLIP_DISTANCE0);
-
         frame.bindTarget();
         {
+            // What lies beyond the surface is only ever seen through it (the refraction
+            // texture), so the main pass draws just the camera's side.
             auto pass = timer.pass("scene");
-            drawWorld({frame.view, frame.projection, eye});
+            drawWorld({frame.view, frame.projection, eye, cameraSide});
         }
+        glDisable(GL_CLIP_DISTANCE0);
         {
             auto pass = timer.pass("water");
             surface_->use();

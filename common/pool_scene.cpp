@@ -36,6 +36,14 @@ glm::mat4 placeQuad(glm::vec3 centre, glm::vec3 right, glm::vec3 normal, float w
     return m;
 }
 
+// The uniforms every pass shares: how the pass sees the world.
+void setWorldView(const Program& program, const WorldView& world) {
+    program.set("view", world.view);
+    program.set("projection", world.projection);
+    program.set("cameraPosition", world.eye);
+    program.set("clipPlane", world.clipPlane);
+}
+
 }  // namespace
 
 glm::vec3 poolSunDirection() {
@@ -119,10 +127,7 @@ void PoolScene::drawWorld(const Program& solids, const Program& sky, const World
     glEnable(GL_CULL_FACE);
 
     solids.use();
-    solids.set("view", world.view);
-    solids.set("projection", world.projection);
-    solids.set("cameraPosition", world.eye);
-    solids.set("clipPlane", world.clipPlane);
+    setWorldView(solids, world);
     solids.set("sun.direction", poolSunDirection());
     solids.set("tiles", 1);
     drawSolids(solids);
@@ -131,10 +136,7 @@ void PoolScene::drawWorld(const Program& solids, const Program& sky, const World
     glDepthFunc(GL_LEQUAL);
     glDisable(GL_CULL_FACE);
     sky.use();
-    sky.set("view", world.view);
-    sky.set("projection", world.projection);
-    sky.set("cameraPosition", world.eye);
-    sky.set("clipPlane", world.clipPlane);
+    setWorldView(sky, world);
     sky.set("skyBox", 0);
     drawSky();
     glEnable(GL_CULL_FACE);

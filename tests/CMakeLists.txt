@@ -25,6 +25,7 @@ add_executable(gl_tests
     gl/test_parity_lighting.cpp
     gl/test_parity_water.cpp
     gl/test_noise_texture.cpp
+    gl/test_gl_objects.cpp
     gl/test_shader_errors.cpp)
 target_include_directories(gl_tests PRIVATE gl)
 target_link_libraries(gl_tests PRIVATE water_common Catch2::Catch2 water_warnings)
@@ -124,6 +125,8 @@ water_cli_test(NAME "02 size 64x64 below" CHAPTER 02_reflection_refraction GL EX
     ARGS --headless --size 64x64 --view below --frames 2)
 water_cli_test(NAME "02 size 1920x1080" CHAPTER 02_reflection_refraction GL EXIT 0
     ARGS --headless --size 1920x1080 --set reflection.scale=0.25)
+water_cli_test(NAME "02 in a window" CHAPTER 02_reflection_refraction GL EXIT 0
+    ARGS --size 320x200 --frames 3 --view below)
 water_cli_test(NAME "02 insets off" CHAPTER 02_reflection_refraction GL EXIT 0
     ARGS --headless --size 320x180 --set debug.insets=off --set water.height=-0.5)
 

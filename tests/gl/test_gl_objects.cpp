@@ -1,0 +1,61 @@
+// The GL wrappers on the real driver: framebuffers that follow the window size, textures.
+#include "common/gl_objects.hpp"
+#include "gl_context.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace water;
+
+namespace {
+glm::ivec2 textureSize(const Texture& texture) {
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    GLint width = 0;
+    GLint height = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &height);
+    return {width, height};
+}
+}  // namespace
+
+TEST_CASE("a framebuffer follows the size it is given", "[gl][framebuffer]") {
+    test::requireGlContext();
+    Framebuffer fb(GL_RGBA8);
+    fb.resize(640, 360);
+    CHECK(textureSize(fb.color()) == glm::ivec2(640, 360));
+    const GLuint first = fb.color().id();
+
+    fb.resize(640, 360);  // same size: nothing is reallocated
+    CHECK(fb.color().id() == first);
+
+    fb.resize(1920, 1080, 0.5f);  // the reflection's lower resolution
+    CHECK(fb.width() == 960);
+    CHECK(fb.height() == 540);
+    CHECK(textureSize(fb.color()) == glm::ivec2(960, 540));
+
+    fb.resize(0, 0);  // a minimised window: still a valid 1x1 target
+    CHECK(textureSize(fb.color()) == glm::ivec2(1, 1));
+    fb.bind();
+    CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+    glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    unsigned char pixel[4] = {};
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    CHECK(int{pixel[0]} == 64);   // 0.25 * 255 = 63.75, rounded
+    CHECK(int{pixel[2]} == 191);  // 0.75 * 255 = 191.25
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    CHECK(glGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE("GL handles move and free their object once", "[gl][framebuffer]") {
+    test::requireGlContext();
+    Buffer a = makeBuffer();
+    const GLuint id = a.id();
+    glBindBuffer(GL_ARRAY_BUFFER, id);  // a name becomes a buffer when first bound
+    CHECK(glIsBuffer(id) == GL_TRUE);
+    Buffer b = std::move(a);
+    CHECK(b.id() == id);
+    CHECK_FALSE(a);
+    b.reset();
+    CHECK(glIsBuffer(id) == GL_FALSE);
+    CHECK(glGetError() == GL_NO_ERROR);
+}

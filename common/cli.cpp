@@ -46,7 +46,7 @@ Options parseCommandLine(int argc, const char* const* argv,
         std::optional<std::string> inlineValue;
         if (const auto eq = flag.find('='); flag.rfind("--", 0) == 0 && eq != std::string::npos) {
             inlineValue = flag.substr(eq + 1);
-            flag = flag.substr(0, eq);
+            flag.resize(eq);
         }
         // Takes the flag's value: "--flag VALUE" or "--flag=VALUE".
         auto value = [&](const std::string& form) -> std::string {

@@ -369,7 +369,8 @@ std::vector<float> blockSlice(const NoiseVolume& random, int zoom, int z) {
     checkNoiseVolume(random);
     checkNoiseZoom(random.size(), zoom);
     checkSliceIndex(random, z);
-    std::vector<float> slice(static_cast<std::size_t>(random.width * random.height));
+    std::vector<float> slice(static_cast<std::size_t>(random.width) *
+                             static_cast<std::size_t>(random.height));
     for (int y = 0; y < random.height; ++y) {
         for (int x = 0; x < random.width; ++x) {
             slice[static_cast<std::size_t>(x + random.width * y)] =
@@ -383,7 +384,8 @@ std::vector<float> smoothSlice(const NoiseVolume& random, int zoom, int z) {
     checkNoiseVolume(random);
     checkNoiseZoom(random.size(), zoom);
     checkSliceIndex(random, z);
-    std::vector<float> slice(static_cast<std::size_t>(random.width * random.height));
+    std::vector<float> slice(static_cast<std::size_t>(random.width) *
+                             static_cast<std::size_t>(random.height));
     const AxisTap tz = axisTap(z, zoom, random.depth);
     for (int y = 0; y < random.height; ++y) {
         const AxisTap ty = axisTap(y, zoom, random.height);
@@ -412,7 +414,8 @@ NoiseVolume stageVolume(const NoiseVolume& random, int zoom, SliceFunction slice
     checkNoiseVolume(random);
     checkNoiseZoom(random.size(), zoom);
     NoiseVolume out = emptyLike(random);
-    const std::size_t sliceSize = static_cast<std::size_t>(random.width * random.height);
+    const std::size_t sliceSize =
+        static_cast<std::size_t>(random.width) * static_cast<std::size_t>(random.height);
     for (int z = 0; z < random.depth; ++z) {
         const std::vector<float> slice = sliceOf(random, zoom, z);
         std::copy(slice.begin(), slice.end(),

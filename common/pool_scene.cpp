@@ -50,8 +50,7 @@ glm::vec3 poolSunDirection() {
     return glm::normalize(glm::vec3(-0.45f, 0.55f, -0.7f));
 }
 
-PoolScene::PoolScene() {
-    sky_ = makeSkyTexture(poolSunDirection());
+PoolScene::PoolScene() : sky_(makeSkyTexture(poolSunDirection())) {
     const Image tiles = makeTileTexture(256, 4, {0.55f, 0.78f, 0.86f}, {0.9f, 0.92f, 0.9f}, 0.06f);
     tiles_ = makeTexture2D(tiles.width, tiles.height, tiles.channels, tiles.pixels.data(),
                            GL_UNSIGNED_BYTE, true);

@@ -586,3 +586,24 @@ TEST_CASE("nrrd: reading rejects what it does not support", "[noise]") {
     CHECK_THROWS_WITH(water::readNrrd(write("nohead.nrrd", "NRRD0004\ntype: float\n")),
                       Contains("empty line"));
 }
+
+TEST_CASE("stage slices equal the slices of the stage volumes", "[noise]") {
+    const NoiseVolume r = water::randomVolume(NoiseSize{16, 32, 16}, 11);
+    const NoiseVolume block = water::blockVolume(r, 4);
+    const NoiseVolume smooth = water::smoothVolume(r, 8);
+    for (int z : {0, 5, 15}) {
+        const std::vector<float> b = water::blockSlice(r, 4, z);
+        const std::vector<float> s = water::smoothSlice(r, 8, z);
+        REQUIRE(b.size() == 16u * 32u);
+        for (int y = 0; y < 32; ++y) {
+            for (int x = 0; x < 16; ++x) {
+                const auto i = static_cast<std::size_t>(x + 16 * y);
+                CHECK(b[i] == block.at(x, y, z));
+                CHECK(s[i] == smooth.at(x, y, z));
+            }
+        }
+    }
+    CHECK_THROWS_AS(water::blockSlice(r, 4, 16), std::invalid_argument);
+    CHECK_THROWS_AS(water::smoothSlice(r, 8, -1), std::invalid_argument);
+    CHECK_THROWS_AS(water::smoothSlice(r, 3, 0), std::invalid_argument);
+}

@@ -54,7 +54,7 @@ TEST_CASE("GL handles move and free their object once", "[gl][framebuffer]") {
     CHECK(glIsBuffer(id) == GL_TRUE);
     Buffer b = std::move(a);
     CHECK(b.id() == id);
-    CHECK_FALSE(a);
+    CHECK_FALSE(a);  // NOLINT(bugprone-use-after-move): the moved-from handle is empty
     b.reset();
     CHECK(glIsBuffer(id) == GL_FALSE);
     CHECK(glGetError() == GL_NO_ERROR);

@@ -271,6 +271,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     Camera camera;
     camera.setView(startView);
     GpuTimer timer;
+    timer.setFinishEachPass(benchmark);
     std::vector<double> frameTimes;
     glm::dvec2 lastMouse(0.0);
     glfwGetCursorPos(window->handle(), &lastMouse.x, &lastMouse.y);
@@ -399,18 +400,30 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         std::printf("benchmark: %s, %d frames at %dx%d, %s\n", info.id.c_str(),
                     options.benchmarkFrames, headless ? options.width : 0,
                     headless ? options.height : 0, glVersionLine().c_str());
-        std::printf("%-14s %9s %9s %9s\n", "pass", "min ms", "median ms", "max ms");
+        // Per pass: the timer query (GPU), and the clock around the finished pass, which is
+        // the honest figure on a software renderer (see common/gpu_timer.hpp).
+        std::printf("%-12s %28s  %28s\n", "", "GPU timer query, ms", "pass finished, clock, ms");
+        std::printf("%-12s %9s %9s %9s  %9s %9s %9s\n", "pass", "min", "median", "max", "min",
+                    "median", "max");
         // The first frame pays for shader compilation and uploads: left out when there are more.
         if (frameTimes.size() > 1) {
             frameTimes.erase(frameTimes.begin());
         }
-        const Stats cpu = stats(frameTimes);
-        std::printf("%-14s %9.3f %9.3f %9.3f\n", "frame (CPU)", cpu.min, cpu.median, cpu.max);
         for (const GpuTimer::PassTimes& pass : timer.passes()) {
             const Stats gpu = stats(pass.milliseconds);
-            std::printf("%-14s %9.3f %9.3f %9.3f\n", (pass.name + " (GPU)").c_str(), gpu.min,
-                        gpu.median, gpu.max);
+            std::vector<double> finished = pass.finishedMilliseconds;
+            if (finished.size() > 1) {
+                finished.erase(finished.begin());
+            }
+            const Stats clock = stats(finished);
+            std::printf("%-12s %9.3f %9.3f %9.3f  %9.3f %9.3f %9.3f\n", pass.name.c_str(), gpu.min,
+                        gpu.median, gpu.max, clock.min, clock.median, clock.max);
         }
+        const Stats cpu = stats(frameTimes);
+        std::printf("%-12s %9s %9s %9s  %9.3f %9.3f %9.3f\n", "whole frame", "", "", "", cpu.min,
+                    cpu.median, cpu.max);
+        std::printf("frame time: median %.2f ms, %.1f frames per second\n", cpu.median,
+                    cpu.median > 0.0 ? 1000.0 / cpu.median : 0.0);
     }
     return 0;
 }

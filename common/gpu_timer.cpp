@@ -4,9 +4,14 @@
 
 namespace water {
 
-GpuTimer::Scope::Scope(GpuTimer& timer, const std::string& pass) : timer_(timer) {
+GpuTimer::Scope::Scope(GpuTimer& timer, const std::string& pass)
+    : timer_(timer), pass_(timer.passIndex(pass)) {
     if (timer_.active_) {
         throw std::logic_error("GPU timer scopes must not nest (pass " + pass + ")");
+    }
+    if (timer_.finishEachPass_) {
+        glFinish();  // what came before is not this pass's cost
+        start_ = std::chrono::steady_clock::now();
     }
     Query query;
     if (timer_.spare_.empty()) {
@@ -16,13 +21,19 @@ GpuTimer::Scope::Scope(GpuTimer& timer, const std::string& pass) : timer_(timer)
         timer_.spare_.pop_back();
     }
     glBeginQuery(GL_TIME_ELAPSED, query.id());
-    timer_.pending_.push_back(Pending{timer_.passIndex(pass), std::move(query)});
+    timer_.pending_.push_back(Pending{pass_, std::move(query)});
     timer_.active_ = true;
 }
 
 GpuTimer::Scope::~Scope() {
     glEndQuery(GL_TIME_ELAPSED);
     timer_.active_ = false;
+    if (timer_.finishEachPass_) {
+        glFinish();
+        const std::chrono::duration<double, std::milli> elapsed =
+            std::chrono::steady_clock::now() - start_;
+        timer_.passes_[pass_].finishedMilliseconds.push_back(elapsed.count());
+    }
 }
 
 std::size_t GpuTimer::passIndex(const std::string& name) {
@@ -31,7 +42,7 @@ std::size_t GpuTimer::passIndex(const std::string& name) {
             return i;
         }
     }
-    passes_.push_back(PassTimes{name, {}});
+    passes_.push_back(PassTimes{name, {}, {}});
     return passes_.size() - 1;
 }
 
@@ -64,6 +75,7 @@ void GpuTimer::collect(bool wait) {
 void GpuTimer::clear() {
     for (PassTimes& pass : passes_) {
         pass.milliseconds.clear();
+        pass.finishedMilliseconds.clear();
     }
 }
 

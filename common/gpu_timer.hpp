@@ -1,9 +1,15 @@
 // GPU time per named render pass, measured with timer queries (GL_TIME_ELAPSED, core in
 // OpenGL 3.3), read back without stalling the pipeline.
+//
+// A software renderer such as Mesa's llvmpipe draws a framebuffer's commands in one go when
+// they are flushed, so its timer queries only separate passes that draw into different
+// framebuffers. Benchmarks therefore also finish each pass (glFinish before and after it)
+// and time it on the clock: slower overall, but an honest cost per pass on any driver.
 #pragma once
 
 #include "common/gl_objects.hpp"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -22,7 +28,12 @@ class GpuTimer {
 
       private:
         GpuTimer& timer_;
+        std::size_t pass_;
+        std::chrono::steady_clock::time_point start_;
     };
+
+    // Benchmarks: finish every pass and time it on the clock as well.
+    void setFinishEachPass(bool finish) { finishEachPass_ = finish; }
 
     Scope pass(const std::string& name) { return Scope(*this, name); }
 
@@ -32,7 +43,8 @@ class GpuTimer {
 
     struct PassTimes {
         std::string name;
-        std::vector<double> milliseconds;  // one sample per frame measured
+        std::vector<double> milliseconds;          // timer query, one sample per frame
+        std::vector<double> finishedMilliseconds;  // clock, with finishEachPass
     };
     const std::vector<PassTimes>& passes() const { return passes_; }
     void clear();
@@ -50,6 +62,7 @@ class GpuTimer {
     std::vector<Pending> pending_;
     std::vector<Query> spare_;
     bool active_ = false;
+    bool finishEachPass_ = false;
 };
 
 }  // namespace water

@@ -111,7 +111,7 @@ water_cli_test(NAME "needs OpenGL 3.3 core" GL EXIT 1
     ENV MESA_GL_VERSION_OVERRIDE=3.0 ARGS --headless)
 water_cli_test(NAME "headless frame" GL EXIT 0 OUTPUT "wrote .*cli_frame.png \\(64x48\\)"
     ARGS --headless --size 64x48 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/cli_frame.png)
-water_cli_test(NAME "benchmark" GL EXIT 0 OUTPUT "frame \\(CPU\\).*scene \\(GPU\\)"
+water_cli_test(NAME "benchmark" GL EXIT 0 OUTPUT "GPU timer query.*scene +[0-9.]+ +[0-9.]+.*whole frame.*frames per second"
     ARGS --headless --size 320x180 --benchmark 5)
 water_cli_test(NAME "tiny and huge sizes" GL EXIT 0 ARGS --headless --size 1x1 --frames 2)
 water_cli_test(NAME "ui headless" GL EXIT 0 ARGS --headless --size 640x360 --ui --frames 2)

@@ -80,7 +80,7 @@ class Noise : public water::Chapter {
                       "resolution of the reflection texture relative to the window")
             .uniform = false;
         params
-            .addBool("debug.insets", &showInsets_, true,
+            .addBool("debug.insets", &showInsets_, false,
                      "show the reflection (left) and refraction (right) textures")
             .uniform = false;
         params.addColor("sun.color", &sunColor_, {1.0f, 0.96f, 0.88f}, "colour of the sunlight");

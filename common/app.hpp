@@ -68,7 +68,7 @@ class Chapter {
     // Extra ImGui widgets below the parameter panel (optional).
     virtual void ui() {}
     // Labels drawn over the image in every frame, headless ones included (optional; use
-    // ImGui::GetForegroundDrawList()).
+    // ImGui::GetBackgroundDrawList(), which lies under the panel).
     virtual void overlay(const Frame& frame) { (void)frame; }
 };
 

@@ -7,6 +7,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <string>
+
 namespace water {
 
 UiLayer::UiLayer(GLFWwindow* window) {
@@ -85,6 +88,12 @@ bool drawParam(Param& p) {
                     *v = 1 << exponent;
                     changed = true;
                 }
+            } else if (p.max - p.min > 1000.0) {  // e.g. a seed: typed, not slid
+                int* v = std::get<int*>(p.target);
+                if (ImGui::InputInt(label, v)) {
+                    *v = std::clamp(*v, static_cast<int>(p.min), static_cast<int>(p.max));
+                    changed = true;
+                }
             } else {
                 changed = ImGui::SliderInt(label, std::get<int*>(p.target), static_cast<int>(p.min),
                                            static_cast<int>(p.max));
@@ -140,8 +149,18 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
         }
         ImGui::Separator();
         ImGui::PushItemWidth(170);
+        // One collapsible group per name prefix ("light", "water", ...), in declaration order.
+        std::string group;
+        bool open = true;
         for (Param& p : params.all()) {
-            changed = drawParam(p) || changed;
+            const std::string prefix = p.name.substr(0, p.name.find('.'));
+            if (prefix != group) {
+                group = prefix;
+                open = ImGui::CollapsingHeader(group.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
+            }
+            if (open) {
+                changed = drawParam(p) || changed;
+            }
         }
         ImGui::PopItemWidth();
         if (changed) {

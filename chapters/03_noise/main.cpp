@@ -199,7 +199,7 @@ class Noise : public water::Chapter {
         static constexpr std::array<const char*, 4> kNames = {"1 random", "2 block", "3 smooth",
                                                               "4 turbulence"};
         const Panels panels = layoutPanels(frame);
-        ImDrawList* draw = ImGui::GetForegroundDrawList();
+        ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel
         for (int i = 0; i < 4; ++i) {
             std::string label = kNames[static_cast<std::size_t>(i)];
             label += i == 0 ? "" : (i == 3 ? " Z=" : " s=") + std::to_string(zoom());

@@ -153,7 +153,8 @@ std::string usageText(const std::string& program, const std::vector<ExtraFlag>& 
         << "  --set NAME=VALUE      set a chapter parameter (names as in --list-params)\n"
         << "  --list-params         print every parameter: name, value, range, meaning\n"
         << "  --ui                  draw the UI panel in headless frames too\n"
-        << "  --benchmark N         render N frames, print the frame time and what each pass costs\n"
+        << "  --benchmark N         render N frames, print the frame time and what each pass "
+           "costs\n"
         << "  --shaders DIR         read the GLSL from DIR instead of the configured directory\n";
     for (const ExtraFlag& flag : extraFlags) {
         std::string left = flag.name + " " + flag.metavar;

@@ -152,3 +152,15 @@ water_cli_test(NAME "03 zoom larger than the volume" CHAPTER 03_noise GL EXIT 0
     ARGS --headless --size 320x180 --set noise.size=16 --set noise.zoom=64)
 water_cli_test(NAME "03 export flag only in chapter 03" EXIT 2
     OUTPUT "unknown argument '--export-noise'" ARGS --export-noise n.nrrd)
+
+# The code is formatted by the repository's .clang-format (where clang-format is installed).
+find_program(WATER_CLANG_FORMAT NAMES clang-format clang-format-14 clang-format-15)
+if(WATER_CLANG_FORMAT)
+    file(GLOB_RECURSE water_sources CONFIGURE_DEPENDS
+        ${PROJECT_SOURCE_DIR}/common/*.cpp ${PROJECT_SOURCE_DIR}/common/*.hpp
+        ${PROJECT_SOURCE_DIR}/chapters/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
+        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+    add_test(NAME "style: clang-format"
+        COMMAND ${WATER_CLANG_FORMAT} --dry-run --Werror ${water_sources})
+    set_tests_properties("style: clang-format" PROPERTIES LABELS unit)
+endif()

@@ -377,10 +377,8 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         const bool last = frameLimit > 0 && frameIndex == frameLimit - 1;
         if (last && !options.screenshot.empty()) {
             writePng(options.screenshot, readTarget(frame.target, frame.width, frame.height));
-            if (headless) {
-                std::cout << "wrote " << std::filesystem::absolute(options.screenshot).string()
-                          << " (" << frame.width << "x" << frame.height << ")\n";
-            }
+            std::cout << "wrote " << std::filesystem::absolute(options.screenshot).string() << " ("
+                      << frame.width << "x" << frame.height << ")\n";
         }
         if (benchmark) {
             glFinish();

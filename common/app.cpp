@@ -154,18 +154,22 @@ std::string programName(const char* argv0) {
     return std::filesystem::path(argv0 ? argv0 : "chapter").filename().string();
 }
 
-int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
-    // The window (and its GL context) is declared before the chapter so that it outlives the
-    // chapter's GL objects; it opens only once the command line has been checked.
-    std::optional<Window> window;
-    const std::unique_ptr<Chapter> owned = makeChapter();
-    Chapter& chapter = *owned;
-    const ChapterInfo info = chapter.info();
-    Params params;
-    chapter.declare(params);
-    const Options options = parseCommandLine(argc, argv, info.flags);
-    const std::string program = programName(argc > 0 ? argv[0] : nullptr);
+// What the command line asks for, checked before any window opens.
+struct RunPlan {
+    Options options;
+    CameraView startView;
+    std::string shaderRoot;      // shaders/ (or --shaders DIR), absolute
+    std::string chapterShaders;  // <shaderRoot>/<chapter id>
+    int frameLimit = -1;         // -1: until the window closes
+    bool headless = false;
+    bool benchmark = false;
+};
 
+// Parses and checks the command line. Returns an exit status when the run ends here (--help,
+// --list-params, a missing shader folder, an unwritable screenshot path); throws UsageError.
+std::optional<int> planRun(int argc, char** argv, const std::string& program,
+                           const ChapterInfo& info, Params& params, RunPlan& plan) {
+    const Options& options = plan.options = parseCommandLine(argc, argv, info.flags);
     if (options.help) {
         std::cout << info.title << ": " << info.summary << "\n"
                   << usageText(program, info.flags) << "views:";
@@ -191,7 +195,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         return 0;
     }
 
-    CameraView startView =
+    plan.startView =
         info.views.empty() ? CameraView{"default", {0, 2, 6}, {0, 0, 0}} : info.views.front();
     if (!options.view.empty()) {
         auto it = std::find_if(info.views.begin(), info.views.end(),
@@ -204,18 +208,18 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
             throw UsageError("bad argument '--view " + options.view + "': expected one of " +
                              names);
         }
-        startView = *it;
+        plan.startView = *it;
     }
 
     // Checked before any window opens, so a bad path fails fast with the full path.
-    const std::string shaderRoot =
+    plan.shaderRoot =
         std::filesystem::absolute(options.shaderDir.empty() ? std::string(WATER_SHADER_DIR)
                                                             : options.shaderDir)
             .lexically_normal()
             .string();
-    const std::string chapterShaders = shaderRoot + "/" + info.id;
-    if (!std::filesystem::is_directory(chapterShaders)) {
-        std::cerr << program << ": shader folder not found: " << chapterShaders
+    plan.chapterShaders = plan.shaderRoot + "/" + info.id;
+    if (!std::filesystem::is_directory(plan.chapterShaders)) {
+        std::cerr << program << ": shader folder not found: " << plan.chapterShaders
                   << (options.shaderDir.empty() ? "" : " (from --shaders)") << "\n";
         return 1;
     }
@@ -228,20 +232,93 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         }
     }
 
-    const bool headless = options.headless;
-    const bool benchmark = options.benchmarkFrames > 0;
-    int frameLimit = -1;  // -1: until the window closes
-    if (benchmark) {
-        frameLimit = options.benchmarkFrames;
+    plan.headless = options.headless;
+    plan.benchmark = options.benchmarkFrames > 0;
+    if (plan.benchmark) {
+        plan.frameLimit = options.benchmarkFrames;
     } else if (options.frames) {
-        frameLimit = *options.frames;
-    } else if (headless || !options.screenshot.empty()) {
-        frameLimit = 1;
+        plan.frameLimit = *options.frames;
+    } else if (plan.headless || !options.screenshot.empty()) {
+        plan.frameLimit = 1;
     }
+    return std::nullopt;
+}
+
+// Keys that belong to the run loop rather than the camera: F1 (panel), Tab (orbit / fly).
+struct WindowKeys {
+    bool f1WasDown = false;
+    bool tabWasDown = false;
+
+    void handle(GLFWwindow* window, bool uiHasKeyboard, bool& showUi, Camera& camera) {
+        const bool f1Down = glfwGetKey(window, GLFW_KEY_F1) == GLFW_PRESS;
+        if (f1Down && !f1WasDown) {
+            showUi = !showUi;
+        }
+        f1WasDown = f1Down;
+        const bool tabDown = glfwGetKey(window, GLFW_KEY_TAB) == GLFW_PRESS;
+        if (tabDown && !tabWasDown && !uiHasKeyboard) {
+            camera.mode =
+                camera.mode == Camera::Mode::Orbit ? Camera::Mode::Fly : Camera::Mode::Orbit;
+        }
+        tabWasDown = tabDown;
+    }
+};
+
+// The --benchmark table. The first frame pays for shader compilation and uploads: it is left
+// out when there are more.
+void printBenchmark(const ChapterInfo& info, const RunPlan& plan, const GpuTimer& timer,
+                    std::vector<double> frameTimes) {
+    auto withoutFirst = [](std::vector<double> samples) {
+        if (samples.size() > 1) {
+            samples.erase(samples.begin());
+        }
+        return samples;
+    };
+    const Options& options = plan.options;
+    std::printf("benchmark: %s, %d frames at %dx%d, %s\n", info.id.c_str(), options.benchmarkFrames,
+                plan.headless ? options.width : 0, plan.headless ? options.height : 0,
+                glVersionLine().c_str());
+    // Per pass: the timer query (GPU), and the clock around the finished pass, which is the
+    // honest figure on a software renderer (see common/gpu_timer.hpp).
+    std::printf("%-12s %28s  %28s\n", "", "GPU timer query, ms", "pass finished, clock, ms");
+    std::printf("%-12s %9s %9s %9s  %9s %9s %9s\n", "pass", "min", "median", "max", "min", "median",
+                "max");
+    for (const GpuTimer::PassTimes& pass : timer.passes()) {
+        const Stats gpu = stats(pass.milliseconds);
+        const Stats clock = stats(withoutFirst(pass.finishedMilliseconds));
+        std::printf("%-12s %9.3f %9.3f %9.3f  %9.3f %9.3f %9.3f\n", pass.name.c_str(), gpu.min,
+                    gpu.median, gpu.max, clock.min, clock.median, clock.max);
+    }
+    const Stats cpu = stats(withoutFirst(std::move(frameTimes)));
+    std::printf("%-12s %9s %9s %9s  %9.3f %9.3f %9.3f\n", "whole frame", "", "", "", cpu.min,
+                cpu.median, cpu.max);
+    std::printf("frame time: median %.2f ms, %.1f frames per second\n", cpu.median,
+                cpu.median > 0.0 ? 1000.0 / cpu.median : 0.0);
+}
+
+int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
+    const std::string program = programName(argc > 0 ? argv[0] : nullptr);
+    // Declared before the chapter, so that they outlive its GL objects: the window (with the
+    // GL context, opened only once the command line is checked) and the diagnostics that the
+    // GL debug callback writes to.
+    std::optional<Window> window;
+    GlDiagnostics diagnostics;
+    const std::unique_ptr<Chapter> owned = makeChapter();
+    Chapter& chapter = *owned;
+    const ChapterInfo info = chapter.info();
+    Params params;
+    chapter.declare(params);
+
+    RunPlan plan;
+    if (const std::optional<int> status = planRun(argc, argv, program, info, params, plan)) {
+        return *status;
+    }
+    const Options& options = plan.options;
+    const bool headless = plan.headless;
+    const bool benchmark = plan.benchmark;
 
     window.emplace(headless ? 64 : options.width, headless ? 64 : options.height,
                    info.title + " - water rendering chapter " + info.id.substr(0, 2), !headless);
-    GlDiagnostics diagnostics;
     if (GLAD_GL_KHR_debug) {
         glEnable(GL_DEBUG_OUTPUT);
         glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
@@ -251,7 +328,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     glfwSetWindowUserPointer(window->handle(), &input);
     glfwSetScrollCallback(window->handle(), onScroll);
 
-    ShaderLibrary shaders(shaderRoot, chapterShaders);
+    ShaderLibrary shaders(plan.shaderRoot, plan.chapterShaders);
     SetupContext setupContext{shaders, options};
     chapter.setup(setupContext);
 
@@ -269,20 +346,19 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     }
 
     Camera camera;
-    camera.setView(startView);
+    camera.setView(plan.startView);
     GpuTimer timer;
     timer.setFinishEachPass(benchmark);
     std::vector<double> frameTimes;
     glm::dvec2 lastMouse(0.0);
     glfwGetCursorPos(window->handle(), &lastMouse.x, &lastMouse.y);
-    bool f1WasDown = false;
-    bool tabWasDown = false;
+    WindowKeys keys;
     double lastReloadCheck = 0.0;
     double previousTime = 0.0;
     double smoothedFrameMs = 0.0;
     const double startClock = glfwGetTime();
 
-    for (long frameIndex = 0; frameLimit < 0 || frameIndex < frameLimit; ++frameIndex) {
+    for (long frameIndex = 0; plan.frameLimit < 0 || frameIndex < plan.frameLimit; ++frameIndex) {
         const auto cpuStart = std::chrono::steady_clock::now();
         glfwPollEvents();
         if (!headless && window->shouldClose()) {
@@ -316,17 +392,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         previousTime = clock;
 
         if (!headless) {
-            const bool f1Down = glfwGetKey(window->handle(), GLFW_KEY_F1) == GLFW_PRESS;
-            if (f1Down && !f1WasDown) {
-                showUi = !showUi;
-            }
-            f1WasDown = f1Down;
-            const bool tabDown = glfwGetKey(window->handle(), GLFW_KEY_TAB) == GLFW_PRESS;
-            if (tabDown && !tabWasDown && !(showUi && ui.wantsKeyboard())) {
-                camera.mode =
-                    camera.mode == Camera::Mode::Orbit ? Camera::Mode::Fly : Camera::Mode::Orbit;
-            }
-            tabWasDown = tabDown;
+            keys.handle(window->handle(), showUi && ui.wantsKeyboard(), showUi, camera);
             driveCamera(window->handle(), camera, input, frame.deltaTime, showUi && ui.wantsMouse(),
                         showUi && ui.wantsKeyboard(), lastMouse);
             if (clock - lastReloadCheck > 0.5) {
@@ -374,7 +440,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
             std::cerr << program << ": " << diagnostics.first << "\n";
             return 1;
         }
-        const bool last = frameLimit > 0 && frameIndex == frameLimit - 1;
+        const bool last = plan.frameLimit > 0 && frameIndex == plan.frameLimit - 1;
         if (last && !options.screenshot.empty()) {
             writePng(options.screenshot, readTarget(frame.target, frame.width, frame.height));
             std::cout << "wrote " << std::filesystem::absolute(options.screenshot).string() << " ("
@@ -395,33 +461,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     }
 
     if (benchmark) {
-        std::printf("benchmark: %s, %d frames at %dx%d, %s\n", info.id.c_str(),
-                    options.benchmarkFrames, headless ? options.width : 0,
-                    headless ? options.height : 0, glVersionLine().c_str());
-        // Per pass: the timer query (GPU), and the clock around the finished pass, which is
-        // the honest figure on a software renderer (see common/gpu_timer.hpp).
-        std::printf("%-12s %28s  %28s\n", "", "GPU timer query, ms", "pass finished, clock, ms");
-        std::printf("%-12s %9s %9s %9s  %9s %9s %9s\n", "pass", "min", "median", "max", "min",
-                    "median", "max");
-        // The first frame pays for shader compilation and uploads: left out when there are more.
-        if (frameTimes.size() > 1) {
-            frameTimes.erase(frameTimes.begin());
-        }
-        for (const GpuTimer::PassTimes& pass : timer.passes()) {
-            const Stats gpu = stats(pass.milliseconds);
-            std::vector<double> finished = pass.finishedMilliseconds;
-            if (finished.size() > 1) {
-                finished.erase(finished.begin());
-            }
-            const Stats clock = stats(finished);
-            std::printf("%-12s %9.3f %9.3f %9.3f  %9.3f %9.3f %9.3f\n", pass.name.c_str(), gpu.min,
-                        gpu.median, gpu.max, clock.min, clock.median, clock.max);
-        }
-        const Stats cpu = stats(frameTimes);
-        std::printf("%-12s %9s %9s %9s  %9.3f %9.3f %9.3f\n", "whole frame", "", "", "", cpu.min,
-                    cpu.median, cpu.max);
-        std::printf("frame time: median %.2f ms, %.1f frames per second\n", cpu.median,
-                    cpu.median > 0.0 ? 1000.0 / cpu.median : 0.0);
+        printBenchmark(info, plan, timer, std::move(frameTimes));
     }
     return 0;
 }

@@ -412,13 +412,15 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
         {
             auto scope = timer.pass("ui");
             frame.bindTarget();
+            const double shownFrameMs = headless ? 0.0 : smoothedFrameMs;
             const PanelInfo panel{info.title,
                                   info.summary,
                                   "docs/" + info.id + ".md",
                                   shaders.lastError(),
                                   diagnostics.first,
-                                  smoothedFrameMs > 0.0 ? 1000.0 / smoothedFrameMs : 0.0,
-                                  smoothedFrameMs};
+                                  shownFrameMs > 0.0 ? 1000.0 / shownFrameMs : 0.0,
+                                  shownFrameMs,
+                                  frame.time};
             // ImGui sizes a new window in its first frame and shows it from the second: a
             // single headless frame builds one frame to throw away first.
             for (int pass = (uiFrames++ == 0 && headless) ? 0 : 1; pass < 2; ++pass) {

@@ -168,9 +168,9 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
         }
         ImGui::Separator();
         if (info.frameMs > 0.0) {
-            ImGui::Text("%.1f FPS, frame %.2f ms", info.fps, info.frameMs);
+            ImGui::Text("%.1f FPS, frame %.2f ms, t = %.2f s", info.fps, info.frameMs, info.time);
         } else {
-            ImGui::TextDisabled("frame time: measured from the second frame on");
+            ImGui::TextDisabled("t = %.2f s (frame times: in a window, or --benchmark)", info.time);
         }
         for (const GpuTimer::PassTimes& pass : timer.passes()) {
             const double ms = timer.latest(pass.name);

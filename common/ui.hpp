@@ -17,8 +17,9 @@ struct PanelInfo {
     std::string docsPage;
     std::string shaderError;  // shown in red while a hot reload fails
     std::string glError;      // the first OpenGL error seen, if any
-    double fps = 0.0;
-    double frameMs = 0.0;
+    double fps = 0.0;         // 0 when frames are not timed (headless: the image must not depend
+    double frameMs = 0.0;     // on how fast the machine is)
+    double time = 0.0;        // the frame's clock
 };
 
 class UiLayer {

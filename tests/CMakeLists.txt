@@ -59,6 +59,21 @@ water_golden_test(02_reflection_refraction below)
 water_golden_test(03_noise above)
 water_golden_test(03_noise below)
 
+# Same arguments, same bytes: every chapter, rendered twice with an animated (unfixed) clock.
+function(water_same_image_test chapter)
+    add_test(NAME "same image: ${chapter}"
+        COMMAND ${CMAKE_COMMAND}
+            -DCHAPTER=$<TARGET_FILE:ch${chapter}>
+            "-DARGS=--headless;--size;320x180;--frames;3;--ui"
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/same/${chapter}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_image_test.cmake)
+    set_tests_properties("same image: ${chapter}" PROPERTIES LABELS "gl;golden")
+endfunction()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/same)
+water_same_image_test(01_ads_lighting)
+water_same_image_test(02_reflection_refraction)
+water_same_image_test(03_noise)
+
 # Command-line and bad-input tests: run a chapter, check its exit status and its message.
 # water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>] [NO_FILE <path>]
 #                ARGS <arguments...>)

@@ -28,8 +28,17 @@ images="
 02  02_below.png            640x360  --view below
 02  02_above_reflection.png 640x360  --view above --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
 02  02_above_refraction.png 640x360  --view above --set water.reflectivity=0 --set water.tintStrength=0 --set debug.insets=off
-02  02_below_plain.png      640x360  --view below --set debug.insets=off
-03  thumb_03.png            320x180
+02  02_below_reflection.png 640x360  --view below --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
+02  02_below_refraction.png 640x360  --view below --set water.reflectivity=0 --set water.tintStrength=0 --set debug.insets=off
+02  02_reflection_scale.png 640x360  --view above --set reflection.scale=0.15 --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
+03  thumb_03.png            320x180  --set noise.panels=off
+03  03_panels.png           1280x720 --view above
+03  03_zoom8.png            640x360  --set noise.zoom=8
+03  03_slice_half.png       640x360  --set noise.slice=0.5
+03  03_slice_end.png        640x360  --set noise.slice=1
+03  03_water.png            640x360  --set noise.panels=off
+03  03_tiles.png            640x360  --set noise.panels=off --set noise.tiles=3
+03  03_below.png            640x360  --view below --set noise.panels=off
 04  thumb_04.png            320x180
 05  thumb_05.png            320x180
 06  thumb_06.png            320x180

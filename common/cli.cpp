@@ -157,9 +157,12 @@ std::string usageText(const std::string& program, const std::vector<ExtraFlag>& 
            "costs\n"
         << "  --shaders DIR         read the GLSL from DIR instead of the configured directory\n";
     for (const ExtraFlag& flag : extraFlags) {
-        std::string left = flag.name + " " + flag.metavar;
-        left.resize(std::max<std::size_t>(left.size() + 1, 22), ' ');
-        out << "  " << left << flag.help << "\n";
+        // The help starts in the column of the others, on the next line if the flag is long.
+        const std::string left = flag.name + " " + flag.metavar;
+        const std::string column(24, ' ');
+        out << "  " << left
+            << (left.size() < 22 ? std::string(22 - left.size(), ' ') : "\n" + column) << flag.help
+            << "\n";
     }
     out << "  --help                this text\n"
         << "exit status: 0 success, 2 bad usage, 1 failure at run time\n";

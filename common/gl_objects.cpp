@@ -134,7 +134,7 @@ void Framebuffer::resize(int width, int height, float scale) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         throw std::runtime_error("framebuffer " + std::to_string(width) + "x" +
-                                 std::to_string(height) + " is incomplete (status 0x" +
+                                 std::to_string(height) + " is incomplete (status " +
                                  std::to_string(status) + ")");
     }
 }

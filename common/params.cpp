@@ -13,7 +13,7 @@ namespace {
 
 std::string formatNumber(double value) {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
+    std::snprintf(buffer, sizeof buffer, "%.7g", value);
     return buffer;
 }
 
@@ -197,7 +197,9 @@ void Params::set(const std::string& name, const std::string& text) {
     switch (p.type) {
         case ParamType::Float: {
             double v = 0.0;
-            if (!parseDouble(text, v) || v < p.min || v > p.max) {
+            // Compared as floats: the range ends were given as floats (0.1f is not 0.1).
+            if (!parseDouble(text, v) || static_cast<float>(v) < static_cast<float>(p.min) ||
+                static_cast<float>(v) > static_cast<float>(p.max)) {
                 throw ParamError(bad + "a number in " + p.rangeText());
             }
             *std::get<float*>(p.target) = static_cast<float>(v);

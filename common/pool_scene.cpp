@@ -124,6 +124,10 @@ void PoolScene::drawWorld(const Program& solids, const Program& sky, const World
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
+    if (world.scissor) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(world.scissor->x, world.scissor->y, world.scissor->width, world.scissor->height);
+    }
 
     solids.use();
     setWorldView(solids, world);
@@ -140,6 +144,7 @@ void PoolScene::drawWorld(const Program& solids, const Program& sky, const World
     drawSky();
     glEnable(GL_CULL_FACE);
     glDepthFunc(GL_LESS);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void PoolScene::drawSky() const {

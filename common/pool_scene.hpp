@@ -8,6 +8,7 @@
 #include "common/lighting.hpp"
 #include "common/mesh.hpp"
 #include "common/shader.hpp"
+#include "common/water_math.hpp"
 
 #include <glm/mat4x4.hpp>
 
@@ -35,6 +36,7 @@ struct WorldView {
     glm::mat4 projection;
     glm::vec3 eye;
     glm::vec4 clipPlane{0.0f, 0.0f, 0.0f, 1.0f};
+    std::optional<PixelRect> scissor;  // draw only these pixels (the rest is cleared)
 };
 
 class PoolScene {

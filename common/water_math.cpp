@@ -1,5 +1,6 @@
 #include "common/water_math.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -57,6 +58,32 @@ glm::vec2 projectedTexCoord(const glm::mat4& viewProj, glm::vec3 worldPos) {
 
 bool cameraBelowWater(glm::vec3 cameraPos, float waterHeight) {
     return cameraPos.y < waterHeight;
+}
+
+PixelRect waterScreenRect(const glm::mat4& viewProj, float halfWidth, float waterHeight, int width,
+                          int height, int margin) {
+    const PixelRect whole{0, 0, width, height};
+    glm::vec2 low(1e30f);
+    glm::vec2 high(-1e30f);
+    for (const float x : {-halfWidth, halfWidth}) {
+        for (const float z : {-halfWidth, halfWidth}) {
+            const glm::vec4 clip = viewProj * glm::vec4(x, waterHeight, z, 1.0f);
+            if (clip.w <= 1e-4f) {
+                return whole;  // behind the camera (or on its plane): no finite bound
+            }
+            const glm::vec2 pixel =
+                (glm::vec2(clip) / clip.w * 0.5f + 0.5f) *
+                glm::vec2(static_cast<float>(width), static_cast<float>(height));
+            low = glm::min(low, pixel);
+            high = glm::max(high, pixel);
+        }
+    }
+    const auto m = static_cast<float>(margin);
+    const int x0 = std::clamp(static_cast<int>(std::floor(low.x - m)), 0, width);
+    const int y0 = std::clamp(static_cast<int>(std::floor(low.y - m)), 0, height);
+    const int x1 = std::clamp(static_cast<int>(std::ceil(high.x + m)), 0, width);
+    const int y1 = std::clamp(static_cast<int>(std::ceil(high.y + m)), 0, height);
+    return {x0, y0, x1 - x0, y1 - y0};
 }
 
 }  // namespace water

@@ -86,4 +86,21 @@ glm::vec2 projectedTexCoord(const glm::mat4& viewProj, glm::vec3 worldPos);
 // exactly on the plane counts as above.
 bool cameraBelowWater(glm::vec3 cameraPos, float waterHeight);
 
+// A rectangle of pixels, from the bottom-left corner as glViewport and glScissor take it.
+struct PixelRect {
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+};
+
+// The pixels that the water surface (x and z in [-halfWidth, halfWidth] at y = waterHeight)
+// covers in a viewport of width x height, grown by `margin` pixels on each side and kept
+// inside the viewport. The reflection and refraction textures are only ever sampled there,
+// so their passes need not draw the rest (glScissor). When a corner of the surface lies
+// behind the camera its projection has no bound: then the whole viewport. An empty rect
+// (width 0) means the surface is entirely off screen.
+PixelRect waterScreenRect(const glm::mat4& viewProj, float halfWidth, float waterHeight, int width,
+                          int height, int margin);
+
 }  // namespace water

@@ -62,6 +62,19 @@ TEST_CASE("set parses each type", "[params]") {
     CHECK(f.model == 0);
 }
 
+TEST_CASE("the ends of a float range are accepted as written", "[params]") {
+    float scale = 0.0f;
+    Params params;
+    params.addFloat("reflection.scale", &scale, 0.5f, 0.1f, 0.35f, "scale");
+    // 0.1f and 0.35f are not exactly 0.1 and 0.35: the ends must still be accepted.
+    params.set("reflection.scale", "0.1");
+    CHECK(scale == 0.1f);
+    params.set("reflection.scale", "0.35");
+    CHECK(scale == 0.35f);
+    CHECK_THROWS_AS(params.set("reflection.scale", "0.3501"), ParamError);
+    CHECK(params.find("reflection.scale")->rangeText() == "0.1..0.35");
+}
+
 TEST_CASE("set rejects what does not fit, leaving the value", "[params]") {
     Fixture f;
     CHECK_THROWS_WITH(f.params.set("light.intensity", "3.5"), Catch::Contains("0..3"));

@@ -257,3 +257,41 @@ TEST_CASE("cameraBelowWater", "[water]") {
     REQUIRE_FALSE(water::cameraBelowWater({0, 2.0f, 0}, 2.0f));  // on the plane counts as above
     REQUIRE(water::cameraBelowWater({5, 1.9f, -3}, 2.0f));
 }
+
+TEST_CASE("waterScreenRect bounds the projected surface", "[water]") {
+    // Looking straight down from (0, 10, 0) with a 90 degree square frustum: the plane y = 0
+    // is 10 away, so the view spans x, z in [-10, 10]. A surface of half-width 5 covers the
+    // middle half of a 200 x 200 viewport: pixels 50..150 on each axis.
+    const glm::mat4 view =
+        glm::lookAt(glm::vec3(0, 10, 0), glm::vec3(0, 0, 0), glm::vec3(0, 0, -1));
+    const glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    const water::PixelRect r = water::waterScreenRect(proj * view, 5.0f, 0.0f, 200, 200, 0);
+    CHECK(r.x == 50);
+    CHECK(r.y == 50);
+    CHECK(r.width == 100);
+    CHECK(r.height == 100);
+    // A margin grows it on every side, within the viewport.
+    const water::PixelRect grown = water::waterScreenRect(proj * view, 5.0f, 0.0f, 200, 200, 8);
+    CHECK(grown.x == 42);
+    CHECK(grown.width == 116);
+    // A surface larger than the view is clamped to the viewport.
+    const water::PixelRect big = water::waterScreenRect(proj * view, 50.0f, 0.0f, 200, 200, 0);
+    CHECK(big.x == 0);
+    CHECK(big.width == 200);
+    CHECK(big.height == 200);
+}
+
+TEST_CASE("waterScreenRect falls back to the viewport behind the camera", "[water]") {
+    // A camera on the surface looking along it: the near corners are behind it.
+    const glm::mat4 view =
+        glm::lookAt(glm::vec3(0, 0.5f, 0), glm::vec3(0, 0.5f, -1), glm::vec3(0, 1, 0));
+    const glm::mat4 proj = glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 100.0f);
+    const water::PixelRect r = water::waterScreenRect(proj * view, 4.0f, 0.0f, 320, 180, 4);
+    CHECK(r.x == 0);
+    CHECK(r.y == 0);
+    CHECK(r.width == 320);
+    CHECK(r.height == 180);
+    // A surface entirely behind the viewer's side still gives the whole viewport, never
+    // an inverted rectangle.
+    CHECK(water::waterScreenRect(proj * view, 0.5f, 0.0f, 320, 180, 0).width >= 0);
+}

@@ -82,6 +82,15 @@ class ReflectionRefraction : public water::Chapter {
                                            : water::clipPlaneAbove(water_.height, clipOffset_);
         const glm::vec4 farSide = below ? water::clipPlaneAbove(water_.height, clipOffset_)
                                         : water::clipPlaneBelow(water_.height, clipOffset_);
+        // Both textures are sampled only where the water lies on screen: nothing else is drawn.
+        const glm::mat4 viewProjection = frame.projection * frame.view;
+        const float halfWidth = pool_->layout().halfWidth;
+        const water::PixelRect reflectionRect =
+            water::waterScreenRect(viewProjection, halfWidth, water_.height, reflection_->width(),
+                                   reflection_->height(), 2);
+        const water::PixelRect refractionRect =
+            water::waterScreenRect(viewProjection, halfWidth, water_.height, refraction_->width(),
+                                   refraction_->height(), 2);
         glEnable(GL_CLIP_DISTANCE0);
         {
             auto pass = timer.pass("reflection");
@@ -89,20 +98,20 @@ class ReflectionRefraction : public water::Chapter {
             // A mirror flips the winding of every triangle: front faces become clockwise.
             glFrontFace(GL_CW);
             drawWorld({water::reflectedView(frame.view, water_.height), frame.projection,
-                       water::mirrorPoint(eye, water_.height), cameraSide});
+                       water::mirrorPoint(eye, water_.height), cameraSide, reflectionRect});
             glFrontFace(GL_CCW);
         }
         {
             auto pass = timer.pass("refraction");
             refraction_->bind();
-            drawWorld({frame.view, frame.projection, eye, farSide});
+            drawWorld({frame.view, frame.projection, eye, farSide, refractionRect});
         }
         frame.bindTarget();
         {
             // What lies beyond the surface is only ever seen through it (the refraction
             // texture), so the main pass draws just the camera's side.
             auto pass = timer.pass("scene");
-            drawWorld({frame.view, frame.projection, eye, cameraSide});
+            drawWorld({frame.view, frame.projection, eye, cameraSide, std::nullopt});
         }
         glDisable(GL_CLIP_DISTANCE0);
         {

@@ -136,6 +136,15 @@ class Noise : public water::Chapter {
                                            : water::clipPlaneAbove(water_.height, clipOffset_);
         const glm::vec4 farSide = below ? water::clipPlaneAbove(water_.height, clipOffset_)
                                         : water::clipPlaneBelow(water_.height, clipOffset_);
+        // Both textures are sampled only where the water lies on screen: nothing else is drawn.
+        const glm::mat4 viewProjection = frame.projection * frame.view;
+        const float halfWidth = pool_->layout().halfWidth;
+        const water::PixelRect reflectionRect =
+            water::waterScreenRect(viewProjection, halfWidth, water_.height, reflection_->width(),
+                                   reflection_->height(), 2);
+        const water::PixelRect refractionRect =
+            water::waterScreenRect(viewProjection, halfWidth, water_.height, refraction_->width(),
+                                   refraction_->height(), 2);
         glEnable(GL_CLIP_DISTANCE0);
         {
             auto pass = timer.pass("reflection");
@@ -143,20 +152,20 @@ class Noise : public water::Chapter {
             // A mirror flips the winding of every triangle: front faces become clockwise.
             glFrontFace(GL_CW);
             drawWorld({water::reflectedView(frame.view, water_.height), frame.projection,
-                       water::mirrorPoint(eye, water_.height), cameraSide});
+                       water::mirrorPoint(eye, water_.height), cameraSide, reflectionRect});
             glFrontFace(GL_CCW);
         }
         {
             auto pass = timer.pass("refraction");
             refraction_->bind();
-            drawWorld({frame.view, frame.projection, eye, farSide});
+            drawWorld({frame.view, frame.projection, eye, farSide, refractionRect});
         }
         frame.bindTarget();
         {
             // What lies beyond the surface is only ever seen through it (the refraction
             // texture), so the main pass draws just the camera's side.
             auto pass = timer.pass("scene");
-            drawWorld({frame.view, frame.projection, eye, cameraSide});
+            drawWorld({frame.view, frame.projection, eye, cameraSide, std::nullopt});
         }
         glDisable(GL_CLIP_DISTANCE0);
         {
@@ -167,6 +176,7 @@ class Noise : public water::Chapter {
             surface_->set("projection", frame.projection);
             surface_->set("cameraBelow", below);
             surface_->set("poolWidth", 2.0f * pool_->layout().halfWidth);
+            surface_->set("sliceCoordinate", sliceCoordinate());
             reflection_->color().bind(0);
             refraction_->color().bind(1);
             noiseTexture_.bind(2);
@@ -223,6 +233,11 @@ class Noise : public water::Chapter {
     int sliceIndex() const {
         return static_cast<int>(std::lround(noise_.slice * static_cast<float>(noise_.size - 1)));
     }
+    // The 3D texture coordinate of that slice: the centre of its texels, so the linear filter
+    // reads exactly the slice the panels show.
+    float sliceCoordinate() const {
+        return (static_cast<float>(sliceIndex()) + 0.5f) / static_cast<float>(noise_.size);
+    }
 
     // Stage 1 and stage 4 as volumes (the 3D texture), then the panels' slices.
     void buildNoise() {
@@ -273,8 +288,7 @@ class Noise : public water::Chapter {
         stage_->use();
         stage_->set("sliceImage", 0);
         stage_->set("noiseVolume", 1);
-        stage_->set("sliceCoordinate",
-                    (static_cast<float>(sliceIndex()) + 0.5f) / static_cast<float>(noise_.size));
+        stage_->set("sliceCoordinate", sliceCoordinate());
         const float size = static_cast<float>(panels.size);
         stage_->set("sizeInPixels", glm::vec2(size, size));
         noiseTexture_.bind(1);

@@ -1,6 +1,6 @@
 #version 330 core
-// The pool, the deck and the objects. Every pass writes the clip distance; only the
-// reflection and refraction passes enable GL_CLIP_DISTANCE0.
+// The pool, the deck and the objects, clipped to one side of the water plane: the reflection
+// and the main pass keep the camera's side, the refraction pass the far side.
 #include "common/water.glsl"
 
 layout(location = 0) in vec3 inPosition;

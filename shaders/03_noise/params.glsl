@@ -17,7 +17,8 @@ struct SunParams {
 uniform SunParams sun;
 
 struct NoiseParams {
-    float slice;    // which z slice is shown, 0..1 through the volume
+    float slice;    // which z slice is shown, 0..1 through the volume (the program turns it
+                    // into sliceCoordinate, the centre of that slice's texels)
     float onWater;  // how strongly the turbulence modulates the water's brightness
     float tiles;    // how often the volume repeats across the pool
 };

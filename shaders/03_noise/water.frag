@@ -10,6 +10,7 @@ in vec3 worldPosition;
 uniform sampler2D reflectionTexture;
 uniform sampler2D refractionTexture;
 uniform sampler3D noiseVolume;
+uniform float sliceCoordinate;  // noise.slice as the texture coordinate of that slice's centre
 uniform float poolWidth;
 uniform bool cameraBelow;
 
@@ -24,7 +25,7 @@ void main() {
 
     // The turbulence at this point of the surface: x and z across the pool, the slice as depth.
     vec2 across = (worldPosition.xz / poolWidth + 0.5) * noise.tiles;
-    float n = texture(noiseVolume, vec3(across, noise.slice)).r;
+    float n = texture(noiseVolume, vec3(across, sliceCoordinate)).r;
     color *= 1.0 + noise.onWater * (n - 0.5) * 2.0;
     fragColor = vec4(color, 1.0);
 }

@@ -170,7 +170,7 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
         if (info.frameMs > 0.0) {
             ImGui::Text("%.1f FPS, frame %.2f ms, t = %.2f s", info.fps, info.frameMs, info.time);
         } else {
-            ImGui::TextDisabled("t = %.2f s (frame times: in a window, or --benchmark)", info.time);
+            ImGui::TextDisabled("t = %.2f s (headless frames are not timed)", info.time);
         }
         for (const GpuTimer::PassTimes& pass : timer.passes()) {
             const double ms = timer.latest(pass.name);

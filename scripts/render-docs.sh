@@ -23,14 +23,14 @@ images="
 01  01_specular_blinn.png   640x360  --set shading.terms=specular --set shading.model=blinn-phong
 01  01_specular_blinn_x1.png 640x360 --set shading.terms=specular --set shading.model=blinn-phong --set shading.blinnScale=1
 01  01_ui.png               960x540  --ui
-02  thumb_02.png            320x180  --set debug.insets=off
+02  thumb_02.png            320x180  --set passes.insets=off
 02  02_above.png            640x360  --view above
 02  02_below.png            640x360  --view below
-02  02_above_reflection.png 640x360  --view above --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
-02  02_above_refraction.png 640x360  --view above --set water.reflectivity=0 --set water.tintStrength=0 --set debug.insets=off
-02  02_below_reflection.png 640x360  --view below --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
-02  02_below_refraction.png 640x360  --view below --set water.reflectivity=0 --set water.tintStrength=0 --set debug.insets=off
-02  02_reflection_scale.png 640x360  --view above --set reflection.scale=0.15 --set water.reflectivity=1 --set water.tintStrength=0 --set debug.insets=off
+02  02_above_reflection.png 640x360  --view above --set water.reflectivity=1 --set water.tintStrength=0 --set passes.insets=off
+02  02_above_refraction.png 640x360  --view above --set water.reflectivity=0 --set water.tintStrength=0 --set passes.insets=off
+02  02_below_reflection.png 640x360  --view below --set water.reflectivity=1 --set water.tintStrength=0 --set passes.insets=off
+02  02_below_refraction.png 640x360  --view below --set water.reflectivity=0 --set water.tintStrength=0 --set passes.insets=off
+02  02_reflection_scale.png 640x360  --view above --set passes.reflectionScale=0.15 --set water.reflectivity=1 --set water.tintStrength=0 --set passes.insets=off
 03  thumb_03.png            320x180  --set noise.panels=off
 03  03_panels.png           1280x720 --view above
 03  03_zoom8.png            640x360  --set noise.zoom=8

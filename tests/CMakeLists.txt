@@ -139,11 +139,11 @@ water_cli_test(NAME "02 size 1x1" CHAPTER 02_reflection_refraction GL EXIT 0
 water_cli_test(NAME "02 size 64x64 below" CHAPTER 02_reflection_refraction GL EXIT 0
     ARGS --headless --size 64x64 --view below --frames 2)
 water_cli_test(NAME "02 size 1920x1080" CHAPTER 02_reflection_refraction GL EXIT 0
-    ARGS --headless --size 1920x1080 --set reflection.scale=0.25)
+    ARGS --headless --size 1920x1080 --set passes.reflectionScale=0.25)
 water_cli_test(NAME "02 in a window" CHAPTER 02_reflection_refraction GL EXIT 0
     ARGS --size 320x200 --frames 3 --view below)
 water_cli_test(NAME "02 insets off" CHAPTER 02_reflection_refraction GL EXIT 0
-    ARGS --headless --size 320x180 --set debug.insets=off --set water.height=-0.5)
+    ARGS --headless --size 320x180 --set passes.insets=off --set water.height=-0.5)
 
 # Chapter 03: the noise volume's export, checked by an independent implementation.
 find_program(WATER_PYTHON3 NAMES python3 REQUIRED)

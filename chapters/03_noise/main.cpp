@@ -72,15 +72,15 @@ class Noise : public water::Chapter {
         params.addFloat("water.tintStrength", &water_.tintStrength, 0.15f, 0.0f, 1.0f,
                         "how much of the water colour is mixed in");
         params
-            .addFloat("clip.offset", &clipOffset_, 0.02f, 0.0f, 0.5f,
+            .addFloat("passes.clipOffset", &clipOffset_, 0.05f, 0.0f, 0.5f,
                       "how far each pass reaches past the plane (hides the seam)")
             .uniform = false;
         params
-            .addFloat("reflection.scale", &reflectionScale_, 0.5f, 0.1f, 1.0f,
+            .addFloat("passes.reflectionScale", &reflectionScale_, 0.5f, 0.1f, 1.0f,
                       "resolution of the reflection texture relative to the window")
             .uniform = false;
         params
-            .addBool("debug.insets", &showInsets_, false,
+            .addBool("passes.insets", &showInsets_, false,
                      "show the reflection (left) and refraction (right) textures")
             .uniform = false;
         params.addColor("sun.color", &sunColor_, {1.0f, 0.96f, 0.88f}, "colour of the sunlight");

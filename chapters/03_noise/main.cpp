@@ -189,10 +189,12 @@ class Noise : public water::Chapter {
         }
         if (showInsets_) {
             auto pass = timer.pass("insets");
+            // Above the stage panels, which take the bottom of the screen.
             const int w = frame.width / 4;
             const int h = frame.height / 4;
-            insets_->draw(reflection_->color(), 8, 8, w, h);
-            insets_->draw(refraction_->color(), 16 + w, 8, w, h);
+            const int y = noise_.panels ? frame.height - h - 8 : 8;
+            insets_->draw(reflection_->color(), 8, y, w, h);
+            insets_->draw(refraction_->color(), 16 + w, y, w, h);
             frame.bindTarget();
         }
         if (noise_.panels) {
@@ -212,9 +214,11 @@ class Noise : public water::Chapter {
         ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel
         for (int i = 0; i < 4; ++i) {
             std::string label = kNames[static_cast<std::size_t>(i)];
-            label += i == 0 ? "" : (i == 3 ? " Z=" : " s=") + std::to_string(zoom());
-            if (i == 0) {
-                label += " z=" + std::to_string(sliceIndex());
+            if (panels.size >= 120) {  // room for the numbers too
+                label += i == 0 ? " z=" + std::to_string(sliceIndex())
+                                : (i == 3 ? " Z=" : " s=") + std::to_string(zoom());
+            } else if (panels.size < 80) {
+                label = label.substr(0, 1);  // just the stage's number
             }
             // ImGui measures from the top-left corner, GL from the bottom-left.
             const ImVec2 at(static_cast<float>(panels.x[i]),

@@ -5,7 +5,7 @@
     noise_oracle.py FILE.nrrd        exit 0 if every value agrees within 1e-4
 
 The size, seed and zoom are read from the file's header (sizes, noise.seed:=, noise.zoom:=).
-Pure Python, no dependencies: meant for small volumes (32^3 takes a few seconds)."""
+Pure Python, no dependencies: meant for small volumes (32^3 takes under a second, 64^3 a few)."""
 import struct
 import sys
 

@@ -31,7 +31,7 @@ images="
 02  02_below_reflection.png 640x360  --view below --set water.reflectivity=1 --set water.tintStrength=0 --set passes.insets=off
 02  02_below_refraction.png 640x360  --view below --set water.reflectivity=0 --set water.tintStrength=0 --set passes.insets=off
 02  02_reflection_scale.png 640x360  --view above --set passes.reflectionScale=0.15 --set water.reflectivity=1 --set water.tintStrength=0 --set passes.insets=off
-03  thumb_03.png            320x180  --set noise.panels=off
+03  thumb_03.png            320x180
 03  03_panels.png           1280x720 --view above
 03  03_zoom8.png            640x360  --set noise.zoom=8
 03  03_slice_half.png       640x360  --set noise.slice=0.5

@@ -54,6 +54,7 @@ endfunction()
 
 water_golden_test(01_ads_lighting front)
 water_golden_test(01_ads_lighting side)
+water_golden_test(01_ads_lighting top)
 water_golden_test(02_reflection_refraction above)
 water_golden_test(02_reflection_refraction below)
 water_golden_test(03_noise above)
@@ -179,3 +180,21 @@ if(WATER_CLANG_FORMAT)
         COMMAND ${WATER_CLANG_FORMAT} --dry-run --Werror ${water_sources})
     set_tests_properties("style: clang-format" PROPERTIES LABELS unit)
 endif()
+
+# A shader that is missing, or that does not compile: status 1 and the file (and line) named.
+function(water_shader_fault_test name chapter file mode expect)
+    add_test(NAME "cli: ${name}"
+        COMMAND ${CMAKE_COMMAND}
+            -DCHAPTER=$<TARGET_FILE:ch${chapter}>
+            -DSHADERS=${WATER_SHADER_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shader_faults/${mode}_${chapter}
+            -DFILE=${file} -DMODE=${mode} "-DEXPECT_OUTPUT=${expect}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/shader_fault_test.cmake)
+    set_tests_properties("cli: ${name}" PROPERTIES LABELS "cli;gl")
+endfunction()
+water_shader_fault_test("missing shader names its path" 01_ads_lighting
+    01_ads_lighting/object.frag missing "shader_faults/missing_01_ads_lighting/01_ads_lighting/object.frag: cannot read")
+water_shader_fault_test("compile error names file and line" 01_ads_lighting
+    01_ads_lighting/object.frag broken "01_ads_lighting/object.frag:3: error")
+water_shader_fault_test("error in an included file names that file" 02_reflection_refraction
+    common/water.glsl broken "common/water.glsl:3: error")

@@ -16,8 +16,6 @@
 #include "common/pool_scene.hpp"
 #include "common/water_math.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <optional>
 
 namespace {

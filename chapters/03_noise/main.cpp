@@ -20,15 +20,13 @@
 #include "common/water_math.hpp"
 
 #include <imgui.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <string>
-
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <optional>
+#include <string>
 
 namespace {
 
@@ -111,8 +109,8 @@ class Noise : public water::Chapter {
         }
     }
 
-    void update(const water::Frame& frame) override {
-        (void)frame;
+    // Rebuilds what a changed parameter invalidates (the panel or --set changed it).
+    void update(const water::Frame& /*frame*/) override {
         if (params_->revision() == seenRevision_) {
             return;
         }

@@ -32,6 +32,11 @@ target_link_libraries(gl_tests PRIVATE water_common Catch2::Catch2 water_warning
 target_compile_definitions(gl_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
 catch_discover_tests(gl_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
 
+# The run loop with a real window (its own executable: each run opens and closes GLFW).
+add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp)
+target_link_libraries(run_loop_tests PRIVATE water_common glfw Catch2::Catch2 water_warnings)
+catch_discover_tests(run_loop_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
+
 # Compares a rendered PNG with its reference (used by the golden-image tests).
 add_executable(image_compare tools/image_compare.cpp)
 target_link_libraries(image_compare PRIVATE water_math water_warnings)

@@ -26,6 +26,7 @@ add_executable(gl_tests
     gl/test_parity_water.cpp
     gl/test_noise_texture.cpp
     gl/test_gl_objects.cpp
+    gl/test_gpu_timer.cpp
     gl/test_shader_errors.cpp)
 target_include_directories(gl_tests PRIVATE gl)
 target_link_libraries(gl_tests PRIVATE water_common Catch2::Catch2 water_warnings)

@@ -25,6 +25,7 @@ add_library(water_common STATIC
     noise_texture.cpp
     pool_scene.cpp
     shader.cpp
+    texture_insets.cpp
     ui.cpp
     window.cpp)
 # ImGui is public: chapters draw their own widgets and overlay labels with it.

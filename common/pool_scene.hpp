@@ -77,18 +77,4 @@ class PoolScene {
     std::vector<Part> parts_;
 };
 
-// Debug views of textures in the corner of the screen (e.g. the reflection and refraction
-// textures of chapter 02).
-class TextureInsets {
-  public:
-    explicit TextureInsets(ShaderLibrary& shaders);
-    // Draws `texture` in the rectangle (x, y, width, height) of the bound framebuffer, in
-    // pixels from the bottom-left corner, with a thin frame.
-    void draw(const Texture& texture, int x, int y, int width, int height) const;
-
-  private:
-    const Program* program_;
-    FullscreenTriangle triangle_;
-};
-
 }  // namespace water

@@ -14,6 +14,7 @@
 
 #include "common/app.hpp"
 #include "common/pool_scene.hpp"
+#include "common/texture_insets.hpp"
 #include "common/water_math.hpp"
 
 #include <optional>

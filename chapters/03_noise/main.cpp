@@ -17,6 +17,7 @@
 #include "common/noise_texture.hpp"
 #include "common/nrrd.hpp"
 #include "common/pool_scene.hpp"
+#include "common/texture_insets.hpp"
 #include "common/water_math.hpp"
 
 #include <imgui.h>

@@ -1,0 +1,25 @@
+// Debug views of textures in a corner of the screen (chapter 02's reflection and refraction
+// textures, for example), drawn with shaders/common/inset.frag.
+#pragma once
+
+#include "common/gl_objects.hpp"
+#include "common/mesh.hpp"
+#include "common/shader.hpp"
+
+namespace water {
+
+// Debug views of textures in the corner of the screen (e.g. the reflection and refraction
+// textures of chapter 02).
+class TextureInsets {
+  public:
+    explicit TextureInsets(ShaderLibrary& shaders);
+    // Draws `texture` in the rectangle (x, y, width, height) of the bound framebuffer, in
+    // pixels from the bottom-left corner, with a thin frame.
+    void draw(const Texture& texture, int x, int y, int width, int height) const;
+
+  private:
+    const Program* program_;
+    FullscreenTriangle triangle_;
+};
+
+}  // namespace water

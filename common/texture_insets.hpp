@@ -8,8 +8,6 @@
 
 namespace water {
 
-// Debug views of textures in the corner of the screen (e.g. the reflection and refraction
-// textures of chapter 02).
 class TextureInsets {
   public:
     explicit TextureInsets(ShaderLibrary& shaders);

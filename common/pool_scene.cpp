@@ -65,7 +65,9 @@ PoolScene::PoolScene() : sky_(makeSkyTexture(poolSunDirection())) {
     torus_.emplace(makeTorus(0.55f, 0.2f, 64, 24));
     cube_.emplace(makeCube(1.0f));
     const float w = layout_.halfWidth;
-    waterGrid_.emplace(makeGrid(2.0f * w, 2.0f * w, 64, 64));
+    // A flat surface needs no more than one quad (two triangles): a fine grid costs llvmpipe
+    // about 2 ms per frame in triangle set-up alone. Chapters that displace it make their own.
+    waterSurface_.emplace(makeGrid(2.0f * w, 2.0f * w, 1, 1));
 
     const Material tile{"tile", glm::vec3(0.55f), glm::vec3(0.85f), glm::vec3(0.25f), 40.0f};
     const Material deck{"deck", glm::vec3(0.5f), glm::vec3(0.8f), glm::vec3(0.05f), 8.0f};
@@ -170,7 +172,7 @@ void PoolScene::drawSolids(const Program& program) const {
 }
 
 void PoolScene::drawWaterSurface() const {
-    waterGrid_->draw();
+    waterSurface_->draw();
 }
 
 }  // namespace water

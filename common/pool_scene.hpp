@@ -54,7 +54,8 @@ class PoolScene {
     // Draws every solid part with `program`: sets `model`, `normalMatrix`, `material.*`,
     // `uvScale` and `textured` per part and binds its texture to unit 1 (`tiles`).
     void drawSolids(const Program& program) const;
-    // The water surface: a grid over the pool at y = 0 (place it with the model matrix).
+    // The flat water surface: one quad over the pool's opening at y = 0 (the water's vertex
+    // shader lifts it to water.height).
     void drawWaterSurface() const;
 
     const Texture& skyCubeMap() const { return sky_; }
@@ -73,7 +74,7 @@ class PoolScene {
     Texture sky_;
     Texture tiles_;
     Texture deckTiles_;
-    std::optional<Mesh> skyCube_, quad_, sphere_, torus_, cube_, waterGrid_;
+    std::optional<Mesh> skyCube_, quad_, sphere_, torus_, cube_, waterSurface_;
     std::vector<Part> parts_;
 };
 

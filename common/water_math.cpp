@@ -1,8 +1,11 @@
 #include "common/water_math.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace water {
 
@@ -62,28 +65,46 @@ bool cameraBelowWater(glm::vec3 cameraPos, float waterHeight) {
 
 PixelRect waterScreenRect(const glm::mat4& viewProj, float halfWidth, float waterHeight, int width,
                           int height, int margin) {
-    const PixelRect whole{0, 0, width, height};
-    glm::vec2 low(1e30f);
-    glm::vec2 high(-1e30f);
-    for (const float x : {-halfWidth, halfWidth}) {
-        for (const float z : {-halfWidth, halfWidth}) {
-            const glm::vec4 clip = viewProj * glm::vec4(x, waterHeight, z, 1.0f);
-            if (clip.w <= 1e-4f) {
-                return whole;  // behind the camera (or on its plane): no finite bound
-            }
-            const glm::vec2 pixel =
-                (glm::vec2(clip) / clip.w * 0.5f + 0.5f) *
-                glm::vec2(static_cast<float>(width), static_cast<float>(height));
-            low = glm::min(low, pixel);
-            high = glm::max(high, pixel);
+    // The surface's corners in clip space, in order around it.
+    const std::array<glm::vec4, 4> corners = {
+        viewProj * glm::vec4(-halfWidth, waterHeight, -halfWidth, 1.0f),
+        viewProj * glm::vec4(halfWidth, waterHeight, -halfWidth, 1.0f),
+        viewProj * glm::vec4(halfWidth, waterHeight, halfWidth, 1.0f),
+        viewProj * glm::vec4(-halfWidth, waterHeight, halfWidth, 1.0f)};
+    // Cut away what lies behind the camera (w <= 0 has no projection): clip the polygon
+    // against w >= epsilon, one edge at a time. Clip space is linear, so the cut is exact.
+    constexpr float kEpsilon = 1e-3f;
+    std::vector<glm::vec4> visible;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        const glm::vec4& a = corners[i];
+        const glm::vec4& b = corners[(i + 1) % corners.size()];
+        if (a.w >= kEpsilon) {
+            visible.push_back(a);
+        }
+        if ((a.w >= kEpsilon) != (b.w >= kEpsilon)) {
+            visible.push_back(a + (b - a) * ((kEpsilon - a.w) / (b.w - a.w)));
         }
     }
+    if (visible.empty()) {
+        return {0, 0, 0, 0};  // the surface is entirely behind the camera
+    }
+    const glm::vec2 size(static_cast<float>(width), static_cast<float>(height));
+    glm::vec2 low(std::numeric_limits<float>::max());
+    glm::vec2 high(std::numeric_limits<float>::lowest());
+    for (const glm::vec4& clip : visible) {
+        const glm::vec2 pixel = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size;
+        low = glm::min(low, pixel);
+        high = glm::max(high, pixel);
+    }
+    // Grow by the margin and keep inside the viewport (clamped as floats first: a point just
+    // in front of the camera projects very far out).
     const auto m = static_cast<float>(margin);
-    const int x0 = std::clamp(static_cast<int>(std::floor(low.x - m)), 0, width);
-    const int y0 = std::clamp(static_cast<int>(std::floor(low.y - m)), 0, height);
-    const int x1 = std::clamp(static_cast<int>(std::ceil(high.x + m)), 0, width);
-    const int y1 = std::clamp(static_cast<int>(std::ceil(high.y + m)), 0, height);
-    return {x0, y0, x1 - x0, y1 - y0};
+    low = glm::clamp(glm::floor(low - m), glm::vec2(0.0f), size);
+    high = glm::clamp(glm::ceil(high + m), glm::vec2(0.0f), size);
+    const auto x0 = static_cast<int>(low.x);
+    const auto y0 = static_cast<int>(low.y);
+    return {x0, y0, std::max(static_cast<int>(high.x) - x0, 0),
+            std::max(static_cast<int>(high.y) - y0, 0)};
 }
 
 }  // namespace water

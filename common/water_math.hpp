@@ -97,9 +97,10 @@ struct PixelRect {
 // The pixels that the water surface (x and z in [-halfWidth, halfWidth] at y = waterHeight)
 // covers in a viewport of width x height, grown by `margin` pixels on each side and kept
 // inside the viewport. The reflection and refraction textures are only ever sampled there,
-// so their passes need not draw the rest (glScissor). When a corner of the surface lies
-// behind the camera its projection has no bound: then the whole viewport. An empty rect
-// (width 0) means the surface is entirely off screen.
+// so their passes need not draw the rest (glScissor). The part of the surface behind the
+// camera is cut away first (it has no projection); what remains may still reach past the
+// viewport's edges and is clamped. An empty rect (width or height 0) means the surface is
+// not on screen.
 PixelRect waterScreenRect(const glm::mat4& viewProj, float halfWidth, float waterHeight, int width,
                           int height, int margin);
 

@@ -281,8 +281,13 @@ TEST_CASE("waterScreenRect bounds the projected surface", "[water]") {
     CHECK(big.height == 200);
 }
 
-TEST_CASE("waterScreenRect falls back to the viewport behind the camera", "[water]") {
-    // A camera on the surface looking along it: the near corners are behind it.
+TEST_CASE("waterScreenRect cuts away what is behind the camera", "[water]") {
+    // A camera 0.5 above the surface looking along it (-Z), 60 degree vertical field of view,
+    // 320 x 180: the surface runs from under the camera (behind it, cut away) to the far edge
+    // at z = -4. That edge, 0.5 below the eye at distance 4, is at ndc y = -(0.5/4)/tan 30
+    // = -0.21651, pixel row (1 - 0.21651)/2 * 180 = 70.51. Everything nearer lies lower, down
+    // past the bottom edge, and the near part spreads past both sides: so with a margin of 4
+    // the rectangle is the full width, rows 0 up to ceil(70.51 + 4) = 75.
     const glm::mat4 view =
         glm::lookAt(glm::vec3(0, 0.5f, 0), glm::vec3(0, 0.5f, -1), glm::vec3(0, 1, 0));
     const glm::mat4 proj = glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 100.0f);
@@ -290,8 +295,10 @@ TEST_CASE("waterScreenRect falls back to the viewport behind the camera", "[wate
     CHECK(r.x == 0);
     CHECK(r.y == 0);
     CHECK(r.width == 320);
-    CHECK(r.height == 180);
-    // A surface entirely behind the viewer's side still gives the whole viewport, never
-    // an inverted rectangle.
-    CHECK(water::waterScreenRect(proj * view, 0.5f, 0.0f, 320, 180, 0).width >= 0);
+    CHECK(r.height == 75);
+    // Looking away from the surface (it lies entirely behind the camera): nothing to draw.
+    const glm::mat4 away =
+        glm::lookAt(glm::vec3(0, 0.5f, 10), glm::vec3(0, 0.5f, 11), glm::vec3(0, 1, 0));
+    const water::PixelRect none = water::waterScreenRect(proj * away, 4.0f, 0.0f, 320, 180, 4);
+    CHECK(none.width * none.height == 0);
 }

@@ -8,10 +8,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 chapter="${1:-01}"
 [ $# -gt 0 ] && shift
-folder="$(cd "$repo/chapters" && ls -d "${chapter#ch}"*/ 2>/dev/null | head -n 1)"
+folder="$(cd "$repo/chapters" && ls -d "${chapter#ch}"*/ 2>/dev/null | head -n 1 || true)"
 folder="${folder%/}"
 if [ -z "$folder" ]; then
-    echo "no chapter '$chapter'; there are: $(cd "$repo/chapters" && ls -d [0-9]*/ | tr -d / | tr '\n' ' ')" >&2
+    echo "no chapter '$chapter'; there are: $(cd "$repo/chapters" && ls -d [0-9]*/ | tr -d / | xargs)" >&2
     exit 2
 fi
 

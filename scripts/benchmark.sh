@@ -5,6 +5,7 @@
 #   - the noise generator against its literal reference (bench_noise).
 # Figures depend on the machine: compare them with each other, not across machines.
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 prepare

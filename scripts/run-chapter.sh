@@ -4,6 +4,7 @@
 # With a display it opens a window. Without one it renders headless through xvfb-run and
 # prints where the PNG went.
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 chapter="${1:-01}"

@@ -3,6 +3,7 @@
 # real OpenGL driver, and the command-line tests. Without a display, under xvfb-run.
 # Extra arguments go to ctest (e.g. -L unit, -R golden).
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 prepare

@@ -3,6 +3,7 @@
 # (after a change that is meant to change a picture). Look at each image before committing.
 # Extra arguments select tests, e.g. -R 02_reflection.
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 prepare

@@ -18,7 +18,8 @@ add_executable(unit_tests
 target_link_libraries(unit_tests PRIVATE water_math Catch2::Catch2 water_warnings)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
-# Tests on the real driver: each GLSL helper against its C++ twin, shader errors, reload.
+# Tests on the real driver: each GLSL helper against its C++ twin, the noise texture,
+# framebuffers, the pass timer, shader errors and hot reload.
 add_executable(gl_tests
     main.cpp
     gl/gl_context.cpp
@@ -55,7 +56,10 @@ function(water_golden_test chapter view)
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}.png
             -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}.png
             -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
-    set_tests_properties("golden: ${name}" PROPERTIES LABELS "gl;golden")
+    # The references are Mesa llvmpipe's pictures: render with it on any machine (with a GPU,
+    # GLVND picks Mesa and Mesa its software rasteriser), so a student's GPU does not fail them.
+    set_tests_properties("golden: ${name}" PROPERTIES LABELS "gl;golden"
+        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;__GLX_VENDOR_LIBRARY_NAME=mesa")
 endfunction()
 
 water_golden_test(01_ads_lighting front)

@@ -86,10 +86,10 @@ water_same_image_test(02_reflection_refraction)
 water_same_image_test(03_noise)
 
 # Command-line and bad-input tests: run a chapter, check its exit status and its message.
-# water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>] [NO_FILE <path>]
+# water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>...] [NO_FILE <path>]
 #                ARGS <arguments...>)
 function(water_cli_test)
-    cmake_parse_arguments(T "GL" "NAME;EXIT;OUTPUT;ENV;NO_FILE;CHAPTER" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "GL" "NAME;EXIT;OUTPUT;NO_FILE;CHAPTER" "ARGS;ENV" ${ARGN})
     if(NOT T_CHAPTER)
         set(T_CHAPTER 01_ads_lighting)
     endif()
@@ -99,14 +99,13 @@ function(water_cli_test)
             "-DARGS=${T_ARGS}"
             -DEXPECT_EXIT=${T_EXIT}
             "-DEXPECT_OUTPUT=${T_OUTPUT}"
-            "-DENV=${T_ENV}"
             "-DNO_FILE=${T_NO_FILE}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
     set(labels cli)
     if(T_GL)
         list(APPEND labels gl)
     endif()
-    set_tests_properties("cli: ${T_NAME}" PROPERTIES LABELS "${labels}")
+    set_tests_properties("cli: ${T_NAME}" PROPERTIES LABELS "${labels}" ENVIRONMENT "${T_ENV}")
 endfunction()
 
 water_cli_test(NAME "unknown flag" EXIT 2 OUTPUT "unknown argument '--bogus'" ARGS --bogus)
@@ -134,7 +133,8 @@ water_cli_test(NAME "list params after set" EXIT 0 OUTPUT "shading.model +blinn-
     ARGS --set shading.model=blinn-phong --list-params)
 water_cli_test(NAME "needs OpenGL 3.3 core" GL EXIT 1
     OUTPUT "OpenGL 3.3 core profile is required, but this system offers OpenGL 3.0"
-    ENV MESA_GL_VERSION_OVERRIDE=3.0 ARGS --headless)
+    ENV MESA_GL_VERSION_OVERRIDE=3.0 LIBGL_ALWAYS_SOFTWARE=1 __GLX_VENDOR_LIBRARY_NAME=mesa
+    ARGS --headless)
 water_cli_test(NAME "headless frame" GL EXIT 0 OUTPUT "wrote .*cli_frame.png \\(64x48\\)"
     ARGS --headless --size 64x48 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/cli_frame.png)
 water_cli_test(NAME "benchmark" GL EXIT 0 OUTPUT "GPU timer query.*scene +[0-9.]+ +[0-9.]+.*whole frame.*frames per second"

@@ -1,12 +1,6 @@
 # Runs a command and checks its exit status and its output (stdout + stderr).
-# -DCOMMAND=exe -DARGS=list -DEXPECT_EXIT=n [-DEXPECT_OUTPUT=regex] [-DENV=VAR=value]
-# [-DNO_FILE=path: must not exist afterwards]
-if(ENV)
-    string(REPLACE "=" ";" pair "${ENV}")
-    list(GET pair 0 var)
-    list(GET pair 1 value)
-    set(ENV{${var}} "${value}")
-endif()
+# -DCOMMAND=exe -DARGS=list -DEXPECT_EXIT=n [-DEXPECT_OUTPUT=regex]
+# [-DNO_FILE=path: must not exist afterwards]   (environment: the test's ENVIRONMENT property)
 execute_process(COMMAND "${COMMAND}" ${ARGS}
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")

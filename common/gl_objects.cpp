@@ -95,6 +95,8 @@ Texture makeTexture2D(int width, int height, int channels, const void* pixels, G
     if (mipmaps) {
         glGenerateMipmap(GL_TEXTURE_2D);
     }
+    // Bilinear within the nearest mip level: on llvmpipe, blending two levels (trilinear)
+    // made the tiled scene about 10% slower for a difference hard to see.
     texture.setSampling(mipmaps ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_REPEAT);
     return texture;
 }

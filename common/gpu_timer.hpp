@@ -47,7 +47,6 @@ class GpuTimer {
         std::vector<double> finishedMilliseconds;  // clock, with finishEachPass
     };
     const std::vector<PassTimes>& passes() const { return passes_; }
-    void clear();
 
     // For the UI: the latest sample of a pass, or a negative value if none yet.
     double latest(const std::string& name) const;

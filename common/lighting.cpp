@@ -1,6 +1,7 @@
 #include "common/lighting.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 #include <stdexcept>
@@ -73,6 +74,10 @@ const Material& materialPreset(std::string_view name) {
         }
     }
     throw std::out_of_range("no material preset named '" + std::string(name) + "'");
+}
+
+glm::mat3 normalMatrix(const glm::mat4& model) {
+    return glm::transpose(glm::inverse(glm::mat3(model)));
 }
 
 glm::vec3 ambientTerm(glm::vec3 globalAmbient, glm::vec3 ka) {

@@ -3,6 +3,8 @@
 // tested against these functions on the real driver (tests/gl/test_parity_lighting.cpp).
 #pragma once
 
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <string_view>
@@ -23,6 +25,11 @@ struct Material {
 // gold, silver, jade, pearl, ... (lower-case names, used by --set).
 const std::vector<Material>& materialPresets();
 const Material& materialPreset(std::string_view name);  // throws std::out_of_range
+
+// The matrix that takes object-space normals to world space: the inverse transpose of the
+// model matrix's upper 3x3. The model matrix itself would tilt normals under non-uniform
+// scaling; for rotations (and uniform scaling) the two agree up to length.
+glm::mat3 normalMatrix(const glm::mat4& model);
 
 // I_ambient = I_global * k_a
 glm::vec3 ambientTerm(glm::vec3 globalAmbient, glm::vec3 ka);

@@ -159,12 +159,8 @@ void PoolScene::drawSolids(const Program& program) const {
         if (part.texture != nullptr) {
             part.texture->bind(1);
         }
-        program.set("model", part.model);
-        program.set("normalMatrix", glm::mat4(glm::transpose(glm::inverse(glm::mat3(part.model)))));
-        program.set("material.ambient", part.material.ambient);
-        program.set("material.diffuse", part.material.diffuse);
-        program.set("material.specular", part.material.specular);
-        program.set("material.shininess", part.material.shininess);
+        program.setModel(part.model);
+        program.setMaterial(part.material);
         program.set("textured", part.texture != nullptr);
         program.set("uvScale", part.uvScale);
         part.mesh->draw();

@@ -49,20 +49,19 @@ class PoolScene {
     // parameters on both programs first.
     void drawWorld(const Program& solids, const Program& sky, const WorldView& world) const;
 
-    // Draws the sky cube around the camera with `program` (which reads `skyBox`, unit 0).
-    void drawSky() const;
-    // Draws every solid part with `program`: sets `model`, `normalMatrix`, `material.*`,
-    // `uvScale` and `textured` per part and binds its texture to unit 1 (`tiles`).
-    void drawSolids(const Program& program) const;
     // The flat water surface: one quad over the pool's opening at y = 0 (the water's vertex
     // shader lifts it to water.height).
     void drawWaterSurface() const;
 
-    const Texture& skyCubeMap() const { return sky_; }
-    const Texture& tileTexture() const { return tiles_; }
     const PoolLayout& layout() const { return layout_; }
 
   private:
+    // The sky cube around the camera (the bound program reads `skyBox`, unit 0).
+    void drawSky() const;
+    // Every solid part: sets `model`, `normalMatrix`, `material.*`, `uvScale` and `textured`
+    // per part and binds its texture to unit 1 (`tiles`).
+    void drawSolids(const Program& program) const;
+
     struct Part {
         const Mesh* mesh;
         glm::mat4 model;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "common/gl_objects.hpp"
+#include "common/lighting.hpp"
 #include "common/params.hpp"
 #include "common/shader_source.hpp"
 
@@ -41,6 +42,10 @@ class Program {
     // Every parameter whose `uniform` flag is set, under its own name ("light.intensity" is
     // the member `intensity` of a uniform struct `light`).
     void setParams(const Params& params) const;
+    // Per object: `model` and its `normalMatrix` (common/lighting.hpp), and the material's
+    // `material.ambient`, `.diffuse`, `.specular` and `.shininess`.
+    void setModel(const glm::mat4& model) const;
+    void setMaterial(const Material& material) const;
 
     // The files this program was built from, for hot reload.
     const std::vector<std::string>& files() const { return files_; }

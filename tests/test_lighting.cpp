@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 using namespace water;
 
@@ -82,6 +83,30 @@ TEST_CASE("material presets carry the published table values", "[lighting]") {
         for (int c = 0; c < 3; ++c) {
             CHECK(m.ambient[c] >= 0.0f);
             CHECK(m.diffuse[c] <= 1.0f);
+        }
+    }
+}
+
+TEST_CASE("the normal matrix keeps normals perpendicular under non-uniform scaling", "[lighting]") {
+    // Scale x by 2: the surface x + y = 0 becomes x/2 + y = 0, i.e. x + 2y = 0, whose normal is
+    // (1, 2, 0)/sqrt(5). The inverse transpose of diag(2, 1, 1) is diag(0.5, 1, 1), which
+    // takes the old normal (1, 1, 0) to (0.5, 1, 0): the same direction, (1, 2, 0)/2.
+    const glm::mat4 model = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 1.0f, 1.0f));
+    const glm::vec3 n = normalMatrix(model) * glm::vec3(1.0f, 1.0f, 0.0f);
+    CHECK(n.x == Approx(0.5f));
+    CHECK(n.y == Approx(1.0f));
+    CHECK(n.z == Approx(0.0f).margin(1e-7));
+    // The model matrix itself would give (2, 1, 0), which is not perpendicular: the dot
+    // product with the surface's tangent (2, -1, 0) (scaled from (1, -1, 0)) is 3, not 0.
+    const glm::vec3 wrong = glm::mat3(model) * glm::vec3(1.0f, 1.0f, 0.0f);
+    CHECK(glm::dot(wrong, glm::vec3(2.0f, -1.0f, 0.0f)) == Approx(3.0f));
+    CHECK(glm::dot(n, glm::vec3(2.0f, -1.0f, 0.0f)) == Approx(0.0f).margin(1e-6));
+    // A rotation is its own inverse transpose.
+    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0.0f, 1.0f, 0.0f));
+    const glm::mat3 m = normalMatrix(turn);
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            CHECK(m[c][r] == Approx(turn[c][r]).margin(1e-6));
         }
     }
 }

@@ -150,8 +150,7 @@ class AdsLighting : public water::Chapter {
         marker_->setParams(*params_);
         marker_->set("view", frame.view);
         marker_->set("projection", frame.projection);
-        marker_->set("model", glm::translate(identity, lightPosition_));
-        marker_->set("normalMatrix", identity);
+        marker_->setModel(glm::translate(identity, lightPosition_));
         lightMarker_->draw();
     }
 
@@ -162,12 +161,8 @@ class AdsLighting : public water::Chapter {
     }
 
     void drawLit(const water::Mesh& mesh, const glm::mat4& model, const water::Material& material) {
-        lit_->set("model", model);
-        lit_->set("normalMatrix", glm::mat4(glm::transpose(glm::inverse(glm::mat3(model)))));
-        lit_->set("material.ambient", material.ambient);
-        lit_->set("material.diffuse", material.diffuse);
-        lit_->set("material.specular", material.specular);
-        lit_->set("material.shininess", material.shininess);
+        lit_->setModel(model);  // model and normalMatrix(model), the inverse transpose
+        lit_->setMaterial(material);
         mesh.draw();
     }
 

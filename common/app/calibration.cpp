@@ -18,7 +18,7 @@ Texture makeCalibrationTexture(int width, int height) {
         state ^= state << 5;
         texel = static_cast<std::uint8_t>(state >> 24);
     }
-    Texture texture = makeTexture2D(width, height, 4, texels.data(), GL_UNSIGNED_BYTE, false);
+    Texture texture = makeTexture2D(width, height, 4, texels.data(), GL_UNSIGNED_BYTE);
     texture.setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
     return texture;
 }

@@ -35,6 +35,43 @@ void writePng(const std::string& path, const Image& image) {
     }
 }
 
+Image halveImage(const Image& image) {
+    const auto powerOfTwo = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
+    if (!powerOfTwo(image.width) || !powerOfTwo(image.height) ||
+        (image.width == 1 && image.height == 1)) {
+        throw std::invalid_argument("halveImage: " + std::to_string(image.width) + "x" +
+                                    std::to_string(image.height) +
+                                    " is not a power-of-two image larger than 1x1");
+    }
+    // Each axis halves until it reaches 1; then the block is one pixel wide along it.
+    const int stepX = image.width > 1 ? 2 : 1;
+    const int stepY = image.height > 1 ? 2 : 1;
+    Image half{image.width / stepX, image.height / stepY, image.channels, {}};
+    const auto channels = static_cast<std::size_t>(image.channels);
+    half.pixels.resize(static_cast<std::size_t>(half.width) *
+                       static_cast<std::size_t>(half.height) * channels);
+    const auto at = [&](int x, int y, std::size_t c) -> int {
+        return image.pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+                             static_cast<std::size_t>(x)) *
+                                channels +
+                            c];
+    };
+    std::size_t out = 0;
+    for (int y = 0; y < half.height; ++y) {
+        for (int x = 0; x < half.width; ++x) {
+            const int x0 = x * stepX;
+            const int y0 = y * stepY;
+            for (std::size_t c = 0; c < channels; ++c) {
+                const int sum = at(x0, y0, c) + at(x0 + stepX - 1, y0, c) +
+                                at(x0, y0 + stepY - 1, c) + at(x0 + stepX - 1, y0 + stepY - 1, c);
+                // Four reads even for a 2x1 block (each pixel twice): the same mean.
+                half.pixels[out++] = static_cast<std::uint8_t>((sum + 2) / 4);
+            }
+        }
+    }
+    return half;
+}
+
 Image readPng(const std::string& path, int channels) {
     int width = 0;
     int height = 0;

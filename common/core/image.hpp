@@ -15,6 +15,12 @@ struct Image {
     std::vector<std::uint8_t> pixels;
 };
 
+// The next level of a mip chain: each pixel the mean of the 2x2 block of `image` it covers,
+// rounded to the nearest value (a 2x1 or 1x2 block once a side is down to 1 pixel). The sides
+// must be powers of two, so every level covers the one above exactly; throws
+// std::invalid_argument otherwise, or for a 1x1 image, which has no next level.
+Image halveImage(const Image& image);
+
 // Writes a PNG through a temporary file beside `path` and a rename, so a failure leaves no
 // file behind. Throws std::runtime_error naming the path and the reason.
 void writePng(const std::string& path, const Image& image);

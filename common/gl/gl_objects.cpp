@@ -76,8 +76,7 @@ void Texture::setSampling(GLenum filter, GLenum wrap) const {
     }
 }
 
-Texture makeTexture2D(int width, int height, int channels, const void* pixels, GLenum type,
-                      bool mipmaps) {
+Texture makeTexture2D(int width, int height, int channels, const void* pixels, GLenum type) {
     GLenum format = GL_RGBA;
     GLenum internal = type == GL_FLOAT ? GL_RGBA32F : GL_RGBA8;
     if (channels == 1) {
@@ -92,12 +91,30 @@ Texture makeTexture2D(int width, int height, int channels, const void* pixels, G
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), width, height, 0, format, type,
                  pixels);
-    if (mipmaps) {
-        glGenerateMipmap(GL_TEXTURE_2D);
+    texture.setSampling(GL_LINEAR, GL_REPEAT);
+    return texture;
+}
+
+Texture makeMipmappedTexture(const Image& image) {
+    if (image.channels != 4) {
+        throw std::invalid_argument("makeMipmappedTexture: needs 4 channels, got " +
+                                    std::to_string(image.channels));
+    }
+    Texture texture(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    Image level = image;
+    for (GLint index = 0;; ++index) {
+        glTexImage2D(GL_TEXTURE_2D, index, GL_RGBA8, level.width, level.height, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, level.pixels.data());
+        if (level.width == 1 && level.height == 1) {
+            break;
+        }
+        level = halveImage(level);
     }
     // Bilinear within the nearest mip level: on llvmpipe, blending two levels (trilinear)
     // made the tiled scene about 10% slower for a difference hard to see.
-    texture.setSampling(mipmaps ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_REPEAT);
+    texture.setSampling(GL_LINEAR_MIPMAP_NEAREST, GL_REPEAT);
     return texture;
 }
 

@@ -2,6 +2,7 @@
 // no chapter calls glDelete*. They need a current GL context.
 #pragma once
 
+#include "common/core/image.hpp"
 #include "common/gl/gl.hpp"
 
 #include <utility>
@@ -78,8 +79,12 @@ class Texture {
 };
 
 // A 2D texture filled from tightly packed pixels (channels 1, 3 or 4; 8 bits or float).
-Texture makeTexture2D(int width, int height, int channels, const void* pixels, GLenum type,
-                      bool mipmaps);
+Texture makeTexture2D(int width, int height, int channels, const void* pixels, GLenum type);
+
+// An RGBA8 texture with its whole mip chain, each level made on the CPU by halveImage (so
+// `image` must have power-of-two sides and 4 channels). glGenerateMipmap would do the same
+// work, but on llvmpipe it first compiles a shader for it, about 25 ms per texture at start-up.
+Texture makeMipmappedTexture(const Image& image);
 
 // An offscreen render target: a colour texture plus depth, resized to follow the window.
 class Framebuffer {

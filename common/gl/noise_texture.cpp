@@ -91,7 +91,7 @@ void NoiseTexture::upload(const NoiseVolume& volume) {
 }
 
 Texture makeSliceTexture(int width, int height, const std::vector<float>& values) {
-    Texture texture = makeTexture2D(width, height, 1, values.data(), GL_FLOAT, false);
+    Texture texture = makeTexture2D(width, height, 1, values.data(), GL_FLOAT);
     texture.setSampling(GL_NEAREST, GL_REPEAT);
     return texture;
 }

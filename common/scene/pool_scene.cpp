@@ -13,12 +13,13 @@ namespace {
 
 // RGB8 texels padded to RGBA8: a software renderer fetches 4-byte texels much faster.
 Texture makeTileTexture2D(const Image& image) {
-    std::vector<std::uint8_t> rgba;
-    rgba.reserve(image.pixels.size() / 3 * 4);
+    Image rgba{image.width, image.height, 4, {}};
+    rgba.pixels.reserve(image.pixels.size() / 3 * 4);
     for (std::size_t i = 0; i + 2 < image.pixels.size(); i += 3) {
-        rgba.insert(rgba.end(), {image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 255});
+        rgba.pixels.insert(rgba.pixels.end(),
+                           {image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 255});
     }
-    return makeTexture2D(image.width, image.height, 4, rgba.data(), GL_UNSIGNED_BYTE, true);
+    return makeMipmappedTexture(rgba);
 }
 
 Texture makeSkyTexture(glm::vec3 sun) {

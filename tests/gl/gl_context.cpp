@@ -53,7 +53,7 @@ std::vector<glm::vec4> evaluateGlsl(
     for (const auto& input : inputs) {
         std::vector<glm::vec4> padded(input);
         padded.resize(static_cast<std::size_t>(width * height), glm::vec4(0.0f));
-        textures.push_back(makeTexture2D(width, height, 4, padded.data(), GL_FLOAT, false));
+        textures.push_back(makeTexture2D(width, height, 4, padded.data(), GL_FLOAT));
         textures.back().setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
     }
     Framebuffer target(GL_RGBA32F);

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <stdexcept>
 
 using namespace water;
 namespace fs = std::filesystem;
@@ -99,4 +100,42 @@ TEST_CASE("regions are compared pixel by pixel, also between two images", "[imag
         std::invalid_argument);
     CHECK_THROWS_AS(regionDifference(image, wholeImage(image), gradient(2, 2), wholeImage(image)),
                     std::invalid_argument);
+}
+
+TEST_CASE("a mip level is the rounded mean of each 2x2 block, down to one pixel", "[image]") {
+    // 4x2, one channel: the blocks are {0, 10, 20, 31} and {100, 101, 200, 201}.
+    const Image image{4, 2, 1, {0, 10, 100, 101, 20, 31, 200, 201}};
+    const Image half = halveImage(image);
+    CHECK(half.width == 2);
+    CHECK(half.height == 1);
+    CHECK(half.channels == 1);
+    // 61 / 4 = 15.25 rounds down, 602 / 4 = 150.5 rounds up.
+    CHECK(half.pixels == std::vector<std::uint8_t>{15, 151});
+    // A side already at 1 pixel stays there; the other halves: (15 + 151) / 2 = 83.
+    const Image last = halveImage(half);
+    CHECK(last.width == 1);
+    CHECK(last.height == 1);
+    CHECK(last.pixels == std::vector<std::uint8_t>{83});
+
+    SECTION("every channel on its own") {
+        const Image rgba = halveImage(gradient(2, 2));  // x*16, y*16, 128, 255
+        CHECK(rgba.pixels == std::vector<std::uint8_t>{8, 8, 128, 255});
+    }
+    SECTION("a chain from 8x4 has 4 levels and keeps a flat image flat") {
+        Image level{8, 4, 4, std::vector<std::uint8_t>(8 * 4 * 4, 77)};
+        int levels = 1;
+        while (level.width > 1 || level.height > 1) {
+            level = halveImage(level);
+            ++levels;
+            for (std::uint8_t value : level.pixels) {
+                REQUIRE(value == 77);
+            }
+        }
+        CHECK(levels == 4);
+    }
+    SECTION("sides that are not powers of two, and a single pixel, are refused") {
+        CHECK_THROWS_AS(halveImage(Image{6, 4, 1, std::vector<std::uint8_t>(24)}),
+                        std::invalid_argument);
+        CHECK_THROWS_AS(halveImage(last), std::invalid_argument);
+    }
 }

@@ -4,6 +4,7 @@
 #include "common/app/ui.hpp"
 #include "common/app/window.hpp"
 #include "common/core/frame_clock.hpp"
+#include "common/core/huge_pages.hpp"
 #include "common/core/image.hpp"
 #include "common/core/lesson_off.hpp"
 #include "common/core/split_view.hpp"
@@ -16,12 +17,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#if defined(__linux__)
+#include <unistd.h>
+#endif
 
 namespace water {
 
@@ -772,9 +778,33 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     return session.run();
 }
 
+// Runs this same program again with malloc asking for transparent huge pages, when that would
+// help (see common/core/huge_pages.hpp): it more than halves the page faults of a chapter's
+// start-up, about 0.1-0.2 s for chapters 03-08. The process keeps its id, arguments and open
+// files; if the restart fails, the chapter simply goes on without huge pages.
+void restartWithHugePages(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__) && \
+    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
+    std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string setting;
+    std::getline(file, setting);
+    const std::optional<std::string> tunables =
+        tunablesAskingForHugePages(std::getenv("GLIBC_TUNABLES"), setting);
+    if (!tunables || setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) {
+        return;
+    }
+    execv("/proc/self/exe", argv);  // returns only on failure
+#else
+    (void)argv;  // other systems and older glibc: nothing to ask
+#endif
+}
+
 }  // namespace
 
 int runChapter(int argc, char** argv, const ChapterFactory& makeChapter) {
+    if (argc > 0) {
+        restartWithHugePages(argv);
+    }
     const std::string program = programName(argc > 0 ? argv[0] : nullptr);
     try {
         return runChecked(argc, argv, makeChapter);

@@ -1,0 +1,25 @@
+// Whether a chapter should ask glibc for transparent huge pages, as a pure decision.
+//
+// Most of what a chapter's start-up costs beyond chapter 01 is page faults: the first touch of
+// each 4 KiB page of a new 3D texture, framebuffer or volume traps into the kernel (in a virtual
+// machine, about 10 us each: 32 MiB is 8192 faults, about 90 ms). A transparent huge page maps
+// 2 MiB per fault. When the kernel gives them only to memory that asks for them (the setting
+// "madvise" in /sys/kernel/mm/transparent_hugepage/enabled), glibc's malloc asks for them only
+// if the environment says so when the process starts: GLIBC_TUNABLES=glibc.malloc.hugetlb=1.
+// The driver's textures come from malloc, so this is the one way to reach them.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace water {
+
+// The value GLIBC_TUNABLES should have for malloc to ask for huge pages, given its current
+// value (nullptr when unset) and the text of the kernel's setting file; nothing when asking
+// would change nothing: the tunable is already set (to any value: the user's choice stands),
+// or the kernel gives huge pages to all memory ("[always]") or to none ("[never]", or an
+// empty text when the file is missing). Other tunables already set are kept.
+std::optional<std::string> tunablesAskingForHugePages(const char* current,
+                                                      const std::string& kernelSetting);
+
+}  // namespace water

@@ -22,9 +22,7 @@ Texture makeTileTexture2D(const Image& image) {
     return makeMipmappedTexture(rgba);
 }
 
-Texture makeSkyTexture(glm::vec3 sun) {
-    const int faceSize = 256;
-    const std::array<Image, 6> faces = makeSkyCubeMap(faceSize, sun);
+Texture makeSkyTexture(const std::array<Image, 6>& faces) {
     Texture texture(GL_TEXTURE_CUBE_MAP);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -91,7 +89,13 @@ CameraView poolDiveView() {
     return view;
 }
 
-PoolScene::PoolScene() : sky_(makeSkyTexture(poolSunDirection())) {
+std::array<Image, 6> makePoolSkyFaces() {
+    return makeSkyCubeMap(256, poolSunDirection());
+}
+
+PoolScene::PoolScene() : PoolScene(makePoolSkyFaces()) {}
+
+PoolScene::PoolScene(const std::array<Image, 6>& skyFaces) : sky_(makeSkyTexture(skyFaces)) {
     const Image tiles = makeTileTexture(256, 4, {0.55f, 0.78f, 0.86f}, {0.9f, 0.92f, 0.9f}, 0.06f);
     tiles_ = makeTileTexture2D(tiles);
     const Image stone =

@@ -13,6 +13,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -50,9 +51,15 @@ struct WorldView {
     std::optional<PixelRect> scissor;  // draw only these pixels (the rest is cleared)
 };
 
+// The sky cube map's six faces as the pool scene uses them (the pool's sun, 256 x 256 texels
+// each): pure CPU work, about 40 ms, which needs no GL context and so can be made on another
+// thread while the window opens (WaterWorld::declare does).
+std::array<Image, 6> makePoolSkyFaces();
+
 class PoolScene {
   public:
     PoolScene();
+    explicit PoolScene(const std::array<Image, 6>& skyFaces);  // faces from makePoolSkyFaces
 
     // Clears the bound framebuffer and draws every solid: the matte ones (the deck: no visible
     // highlight) with `matte`, a variant of the program compiled without the specular term

@@ -32,18 +32,20 @@ void WaterWorld::declare(Params& params, bool insetsByDefault) {
     params.addColor("sun.ambient", &sunAmbient_, {0.45f, 0.5f, 0.55f},
                     "I_global: light from the sky");
     params_ = &params;
+    // The sky's faces need no GL context: made on another thread now, they are ready by the
+    // time the window has opened (about 0.15 s on llvmpipe) and setup() needs them.
+    skyFaces_ = std::async(std::launch::async, makePoolSkyFaces);
 }
 
 void WaterWorld::setup(ShaderLibrary& shaders, const WorldShaders& files) {
     shaders_ = &shaders;
     files_ = files;
-    // Both sides' variants now, so that a shader that does not compile fails at start-up.
-    for (bool waterSide : {false, true}) {
-        sceneProgram(waterSide, false);
-        sceneProgram(waterSide, true);
-    }
-    skyProgram();
-    pool_.emplace();
+    // The shaders' variants are compiled when first drawn with (sceneProgram, skyProgram):
+    // the first frame's passes use all of them (the reflection and the refraction see both
+    // sides), so a shader that does not compile still fails at start-up, and a chapter that
+    // sets its defines in its first render does not compile the plain ones for nothing
+    // (five programs, about 25 ms on llvmpipe).
+    pool_.emplace(skyFaces_.valid() ? skyFaces_.get() : makePoolSkyFaces());
     insets_.emplace(shaders);
     reflection_.emplace(GL_RGBA8);
     // The refraction's depth is a texture: a water shader may ask what lies in front.

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <future>
 #include <optional>
 #include <string>
 
@@ -136,6 +137,7 @@ class WaterWorld {
     WorldShaders files_;
     std::string defines_;
     std::function<void(const Program&)> sceneUniforms_;
+    std::future<std::array<Image, 6>> skyFaces_;  // started by declare(), used by setup()
     std::optional<PoolScene> pool_;
     std::optional<TextureInsets> insets_;
     std::optional<Framebuffer> reflection_, refraction_;

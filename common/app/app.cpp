@@ -778,10 +778,30 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     return session.run();
 }
 
+#if defined(__linux__)
+// Whether a debugger or a checking tool runs the program: a tracer (gdb, strace) shows in
+// /proc/self/status; valgrind preloads its core, and would lose the program at an exec.
+bool underTool() {
+    const char* preload = std::getenv("LD_PRELOAD");
+    if (preload != nullptr && std::string(preload).find("vgpreload") != std::string::npos) {
+        return true;
+    }
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);) {
+        if (line.rfind("TracerPid:", 0) == 0) {
+            return std::atoi(line.c_str() + 10) != 0;
+        }
+    }
+    return false;
+}
+#endif
+
 // Runs this same program again with malloc asking for transparent huge pages, when that would
 // help (see common/core/huge_pages.hpp): it more than halves the page faults of a chapter's
 // start-up, about 0.1-0.2 s for chapters 03-08. The process keeps its id, arguments and open
-// files; if the restart fails, the chapter simply goes on without huge pages.
+// files; if the restart fails, the chapter simply goes on without huge pages. Not under a
+// debugger or valgrind; GLIBC_TUNABLES set to anything that names glibc.malloc.hugetlb (=0
+// to do without) also leaves the program as it started.
 void restartWithHugePages(char** argv) {
 #if defined(__linux__) && defined(__GLIBC__) && \
     (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
@@ -790,10 +810,16 @@ void restartWithHugePages(char** argv) {
     std::getline(file, setting);
     const std::optional<std::string> tunables =
         tunablesAskingForHugePages(std::getenv("GLIBC_TUNABLES"), setting);
-    if (!tunables || setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) {
+    if (!tunables || underTool() || setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) {
         return;
     }
-    execv("/proc/self/exe", argv);  // returns only on failure
+    // The program's own path, not /proc/self/exe itself, which would rename the process
+    // "exe" in ps and top.
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error) {
+        execv(self.c_str(), argv);  // returns only on failure
+    }
 #else
     (void)argv;  // other systems and older glibc: nothing to ask
 #endif

@@ -446,6 +446,30 @@ def startup_section(results, repo):
     out.append(table(["chapter", "start-up, ms", "× chapter 01", "rounds' range", "CPU, ms",
                       "resident, MB"], rows))
     out.append("")
+    out.append(
+        "Where the time goes (`perf record --call-graph dwarf` of a start-up): the window and "
+        "the OpenGL context, which chapter 01 pays too, are the largest part; beyond them, the "
+        "first touch of the driver's new textures and framebuffers (page faults: a 256³ volume "
+        "of halves is 32 MiB), compiling the shaders, and the noise and wave volumes. What "
+        "brought chapters 03–08 from about 2× chapter 01's time to within 1.5×:")
+    out.append("")
+    out.append(
+        "- each chapter restarts itself once with `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` where "
+        "the kernel gives transparent huge pages only on request (`madvise` in "
+        "`/sys/kernel/mm/transparent_hugepage/enabled`), so that malloc, and through it the "
+        "driver's textures, faults 2 MiB at a time instead of 4 KiB "
+        "(`common/core/huge_pages.hpp`, `restartWithHugePages` in `common/app/app.cpp`; not "
+        "under a debugger or valgrind, and `GLIBC_TUNABLES=glibc.malloc.hugetlb=0` turns it off);")
+    out.append(
+        "- the tiles' mip chains are made on the CPU (`halveImage`): `glGenerateMipmap` first "
+        "compiles a shader on llvmpipe, which its shader cache does not keep;")
+    out.append(
+        "- the sky's six faces are made on other threads while the window opens "
+        "(`WaterWorld::declare`);")
+    out.append(
+        "- the scene's shader variants are compiled when first drawn, not also beforehand with "
+        "the defines a chapter replaces in its first frame.")
+    out.append("")
     return out
 
 

@@ -699,6 +699,11 @@ foreach(t 2.999 3 3.001)
         ARGS --headless --size 320x180 --view dive --time ${t}
         CHECK "shot fewdark all 2 0")
 endforeach()
+# A hair below the plane, a coarse grid puts a trough under the camera: past it the camera
+# looks into the air, where the sky must be drawn (it was the clear colour, 232 black pixels).
+water_cli_test(NAME "08 the dive past a trough shows the sky" CHAPTER 08_caustics GL EXIT 0
+    ARGS --headless --size 320x180 --view dive --time 3.001 --set waves.grid=16
+    CHECK "shot fewdark all 2 0")
 # The bands and the photons are different light; both move with the waves.
 water_cli_test(NAME "08 photons are not bands" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below

@@ -130,8 +130,13 @@ void WaterWorld::drawPasses(const Frame& frame, GpuTimer& timer) {
 }
 
 void WaterWorld::drawSky(const Frame& frame, GpuTimer& timer) const {
-    if (cameraBelow(frame)) {
-        return;  // from under water the air is seen only through the surface
+    // From under water the air is seen only through the surface. Except by a camera within the
+    // clip offset of the plane (diving through it): past the back of a wave it may look into
+    // the air, where, drawn only where nothing nearer is, the sky belongs and not the clear
+    // colour.
+    const bool atSurface = std::abs(frame.camera->position().y - water_.height) < clipOffset();
+    if (cameraBelow(frame) && !atSurface) {
+        return;
     }
     auto pass = timer.pass("sky");
     const glm::vec4 everything(0.0f, 0.0f, 0.0f, 1.0f);  // the sky is never clipped

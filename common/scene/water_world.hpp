@@ -67,7 +67,8 @@ class WaterWorld {
     // camera's side of the plane into the frame's target, which stays bound.
     void drawPasses(const Frame& frame, GpuTimer& timer);
     // The sky in the frame's target, after the water: it lies at the far plane, so it is drawn
-    // only where neither a solid nor the water is (not at all from under water).
+    // only where neither a solid nor the water is (not at all from under water, unless the
+    // camera is within the clip offset of the plane).
     void drawSky(const Frame& frame, GpuTimer& timer) const;
 
     // Uses `surface` (a chapter's water program) and sets what every water shader reads: the

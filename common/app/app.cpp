@@ -25,7 +25,10 @@
 #include <utility>
 #include <vector>
 
-#if defined(__linux__)
+// glibc 2.35 and later on Linux take GLIBC_TUNABLES=glibc.malloc.hugetlb (restartWithHugePages).
+#if defined(__linux__) && defined(__GLIBC__) && \
+    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
+#define WATER_HUGE_PAGES_BY_TUNABLE 1
 #include <unistd.h>
 #endif
 
@@ -778,7 +781,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     return session.run();
 }
 
-#if defined(__linux__)
+#if defined(WATER_HUGE_PAGES_BY_TUNABLE)
 // Whether a debugger or a checking tool runs the program: a tracer (gdb, strace) shows in
 // /proc/self/status; valgrind preloads its core, and would lose the program at an exec.
 bool underTool() {
@@ -803,8 +806,7 @@ bool underTool() {
 // debugger or valgrind; GLIBC_TUNABLES set to anything that names glibc.malloc.hugetlb (=0
 // to do without) also leaves the program as it started.
 void restartWithHugePages(char** argv) {
-#if defined(__linux__) && defined(__GLIBC__) && \
-    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
+#if defined(WATER_HUGE_PAGES_BY_TUNABLE)
     std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
     std::string setting;
     std::getline(file, setting);

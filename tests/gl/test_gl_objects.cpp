@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 using namespace water;
@@ -86,5 +88,38 @@ TEST_CASE("a framebuffer can keep its depth in a texture shaders read", "[gl][fr
     }
     fb.resize(16, 16);  // follows the size like the colour
     CHECK(textureSize(fb.depthTexture()) == glm::ivec2(16, 16));
+    CHECK(glGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE("a mipmapped texture holds the CPU's mip chain, level by level", "[gl][texture]") {
+    test::requireGlContext();
+    // 8x4 RGBA: levels 8x4, 4x2, 2x1, 1x1.
+    Image image{8, 4, 4, {}};
+    for (int i = 0; i < 8 * 4 * 4; ++i) {
+        image.pixels.push_back(static_cast<std::uint8_t>((i * 37) % 251));
+    }
+    const Texture texture = makeMipmappedTexture(image);
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    Image level = image;
+    for (GLint index = 0; index < 4; ++index) {
+        GLint width = 0;
+        GLint height = 0;
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, index, GL_TEXTURE_WIDTH, &width);
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, index, GL_TEXTURE_HEIGHT, &height);
+        REQUIRE(width == level.width);
+        REQUIRE(height == level.height);
+        std::vector<std::uint8_t> stored(level.pixels.size());
+        glGetTexImage(GL_TEXTURE_2D, index, GL_RGBA, GL_UNSIGNED_BYTE, stored.data());
+        CHECK(stored == level.pixels);
+        if (index < 3) {
+            level = halveImage(level);
+        }
+    }
+    GLint minFilter = 0;
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &minFilter);
+    CHECK(minFilter == GL_LINEAR_MIPMAP_NEAREST);
+    CHECK_THROWS_AS(makeMipmappedTexture(Image{4, 4, 3, std::vector<std::uint8_t>(48)}),
+                    std::invalid_argument);
     CHECK(glGetError() == GL_NO_ERROR);
 }

@@ -222,7 +222,7 @@ std::array<Image, 6> makeSkyCubeMap(int faceSize, glm::vec3 sunDirection, const 
         return image;
     };
     // The faces share nothing but `setup`: half of them on a second thread halves the wait
-    // at start-up (about 24 ms of work for 256 x 256 faces).
+    // at start-up (about 25 ms of work for 256 x 256 faces).
     std::future<std::array<Image, 3>> second = std::async(std::launch::async, [&makeFace] {
         return std::array<Image, 3>{makeFace(3), makeFace(4), makeFace(5)};
     });

@@ -52,7 +52,7 @@ struct WorldView {
 };
 
 // The sky cube map's six faces as the pool scene uses them (the pool's sun, 256 x 256 texels
-// each): pure CPU work, about 40 ms, which needs no GL context and so can be made on another
+// each): pure CPU work, about 25 ms, which needs no GL context and so can be made on another
 // thread while the window opens (WaterWorld::declare does).
 std::array<Image, 6> makePoolSkyFaces();
 

@@ -699,6 +699,11 @@ foreach(t 2.999 3 3.001)
         ARGS --headless --size 320x180 --view dive --time ${t}
         CHECK "shot fewdark all 2 0")
 endforeach()
+# The deck's slabs share their edges' ends: no pixel of the clear colour between them (a
+# T-junction left one at 640x360, where the sky, cut off below the deck's horizon, is not).
+water_cli_test(NAME "05 the deck has no crack" CHAPTER 05_wave_normals GL EXIT 0
+    ARGS --headless --size 640x360 --time 2 --view above
+    CHECK "shot fewdark all 2 0")
 # A hair below the plane, a coarse grid puts a trough under the camera: past it the camera
 # looks into the air, where the sky must be drawn (it was the clear colour, 232 black pixels).
 water_cli_test(NAME "08 the dive past a trough shows the sky" CHAPTER 08_caustics GL EXIT 0

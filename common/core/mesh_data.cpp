@@ -53,22 +53,17 @@ float fraction(int i, int n) {
     return static_cast<float>(i) / static_cast<float>(n);
 }
 
-}  // namespace
-
-MeshData makeGrid(float sizeX, float sizeZ, int cellsX, int cellsZ) {
-    requirePositive(sizeX, "grid sizeX");
-    requirePositive(sizeZ, "grid sizeZ");
-    requireAtLeast(cellsX, 1, "grid cellsX");
-    requireAtLeast(cellsZ, 1, "grid cellsZ");
-
+// The grid of makeGrid with its lines at the given fractions of each side (0 first, 1 last).
+MeshData makeLattice(float sizeX, float sizeZ, const std::vector<float>& us,
+                     const std::vector<float>& vs) {
+    const int cellsX = static_cast<int>(us.size()) - 1;
+    const int cellsZ = static_cast<int>(vs.size()) - 1;
     MeshData mesh;
     mesh.vertices.reserve(latticeVertexCount(cellsX, cellsZ));
     mesh.indices.reserve(6 * static_cast<std::size_t>(cellsX) * static_cast<std::size_t>(cellsZ));
 
-    for (int j = 0; j <= cellsZ; ++j) {
-        const float v = fraction(j, cellsZ);
-        for (int i = 0; i <= cellsX; ++i) {
-            const float u = fraction(i, cellsX);
+    for (const float v : vs) {
+        for (const float u : us) {
             Vertex vertex;
             vertex.position = glm::vec3((u - 0.5f) * sizeX, 0.0f, (v - 0.5f) * sizeZ);
             vertex.normal = glm::vec3(0.0f, 1.0f, 0.0f);
@@ -91,6 +86,39 @@ MeshData makeGrid(float sizeX, float sizeZ, int cellsX, int cellsZ) {
         }
     }
     return mesh;
+}
+
+std::vector<float> evenFractions(int cells) {
+    std::vector<float> fractions;
+    for (int i = 0; i <= cells; ++i) {
+        fractions.push_back(fraction(i, cells));
+    }
+    return fractions;
+}
+
+}  // namespace
+
+MeshData makeGrid(float sizeX, float sizeZ, int cellsX, int cellsZ) {
+    requirePositive(sizeX, "grid sizeX");
+    requirePositive(sizeZ, "grid sizeZ");
+    requireAtLeast(cellsX, 1, "grid cellsX");
+    requireAtLeast(cellsZ, 1, "grid cellsZ");
+    latticeVertexCount(cellsX, cellsZ);  // checked before the lists are made
+    return makeLattice(sizeX, sizeZ, evenFractions(cellsX), evenFractions(cellsZ));
+}
+
+MeshData makeGridAt(float sizeX, float sizeZ, const std::vector<float>& cutsU) {
+    requirePositive(sizeX, "grid sizeX");
+    requirePositive(sizeZ, "grid sizeZ");
+    std::vector<float> us{0.0f};
+    for (const float u : cutsU) {
+        if (!(u > us.back() && u < 1.0f)) {
+            throw std::invalid_argument("makeGridAt: cuts must rise strictly inside (0, 1)");
+        }
+        us.push_back(u);
+    }
+    us.push_back(1.0f);
+    return makeLattice(sizeX, sizeZ, us, {0.0f, 1.0f});
 }
 
 MeshData makeCube(float size) {

@@ -32,6 +32,14 @@ struct MeshData {
 // Throws std::invalid_argument unless sizes > 0 and cell counts >= 1.
 MeshData makeGrid(float sizeX, float sizeZ, int cellsX, int cellsZ);
 
+// The same quad as makeGrid(sizeX, sizeZ, 1, 1), cut across at each u in `cutsU` (rising,
+// strictly between 0 and 1): one row of columns with their edges where those cuts are, the uv
+// as makeGrid's. For a quad that another one meets in the middle of an edge (the pool's deck):
+// a vertex there, so that the two share the edge's ends and no pixel falls between them (a
+// "T-junction" leaves such cracks). Throws std::invalid_argument unless sizes > 0 and the cuts
+// are as said.
+MeshData makeGridAt(float sizeX, float sizeZ, const std::vector<float>& cutsU);
+
 // Axis-aligned cube with edge length `size`, centred on the origin.
 // 24 vertices (4 per face, so each face has its own normal), 36 indices,
 // uv 0..1 on every face (v = 1 at the face's "up" edge).

@@ -132,14 +132,20 @@ PoolScene::PoolScene(const std::array<Image, 6>& skyFaces) : sky_(makeSkyTexture
     parts_.push_back(
         {&*quad_, placeQuad({w, wallY, 0}, z, -x, 2 * w, depth), tile, &tiles_, wallUv});
 
-    // The deck: four slabs around the pool's opening, out to the horizon.
+    // The deck: four slabs around the pool's opening, out to the horizon. The two long ones
+    // are cut where the short ones and the walls meet their inner edge (x = -w and w): with a
+    // vertex there the edges share their ends, and no pixel of the clear colour shows between
+    // them (a crack that the sky, cut off below the deck's horizon, no longer covers).
     const float d = layout_.deckHalfWidth;
     const float side = (d - w);
     const glm::vec2 deckUv(0.5f);
-    parts_.push_back({&*quad_, placeQuad({0, layout_.deckY, -(w + side * 0.5f)}, x, y, 2 * d, side),
-                      deck, &deckTiles_, glm::vec2(2 * d, side) * deckUv});
-    parts_.push_back({&*quad_, placeQuad({0, layout_.deckY, w + side * 0.5f}, x, y, 2 * d, side),
-                      deck, &deckTiles_, glm::vec2(2 * d, side) * deckUv});
+    deckSlab_.emplace(makeGridAt(1.0f, 1.0f, {(d - w) / (2 * d), (d + w) / (2 * d)}));
+    parts_.push_back({&*deckSlab_,
+                      placeQuad({0, layout_.deckY, -(w + side * 0.5f)}, x, y, 2 * d, side), deck,
+                      &deckTiles_, glm::vec2(2 * d, side) * deckUv});
+    parts_.push_back({&*deckSlab_,
+                      placeQuad({0, layout_.deckY, w + side * 0.5f}, x, y, 2 * d, side), deck,
+                      &deckTiles_, glm::vec2(2 * d, side) * deckUv});
     parts_.push_back({&*quad_, placeQuad({-(w + side * 0.5f), layout_.deckY, 0}, x, y, side, 2 * w),
                       deck, &deckTiles_, glm::vec2(side, 2 * w) * deckUv});
     parts_.push_back({&*quad_, placeQuad({w + side * 0.5f, layout_.deckY, 0}, x, y, side, 2 * w),

@@ -103,7 +103,7 @@ class PoolScene {
     Texture sky_;
     Texture tiles_;
     Texture deckTiles_;
-    std::optional<Mesh> skyCube_, quad_, sphere_, torus_, cube_, waterSurface_;
+    std::optional<Mesh> skyCube_, quad_, deckSlab_, sphere_, torus_, cube_, waterSurface_;
     std::vector<Part> parts_;
 };
 

@@ -195,3 +195,36 @@ TEST_CASE("mesh generators reject invalid arguments", "[mesh]") {
     REQUIRE_THROWS_AS(water::makeTorus(2.0f, 0.5f, 2, 6), std::invalid_argument);
     REQUIRE_THROWS_AS(water::makeTorus(2.0f, 0.5f, 8, 2), std::invalid_argument);
 }
+
+TEST_CASE("makeGridAt cuts the quad where it is told, with makeGrid's layout", "[mesh]") {
+    // A 10 x 2 quad cut at u = 0.1 and 0.9: columns 1, 8 and 1 wide.
+    const MeshData cut = water::makeGridAt(10.0f, 2.0f, {0.1f, 0.9f});
+    REQUIRE(cut.vertices.size() == 8);
+    REQUIRE(cut.indices.size() == 18);
+    checkCommon(cut);
+    CHECK(cut.vertices[1].position.x == Approx(-4.0f));
+    CHECK(cut.vertices[2].position.x == Approx(4.0f));
+    for (const Vertex& v : cut.vertices) {
+        CHECK(v.uv.x == Approx((v.position.x + 5.0f) / 10.0f).margin(kEps));
+        CHECK(v.uv.y == Approx((v.position.z + 1.0f) / 2.0f).margin(kEps));
+    }
+    for (std::size_t t = 0; t < cut.indices.size(); t += 3) {
+        const glm::vec3 a = cut.vertices[cut.indices[t]].position;
+        const glm::vec3 b = cut.vertices[cut.indices[t + 1]].position;
+        const glm::vec3 c = cut.vertices[cut.indices[t + 2]].position;
+        REQUIRE(glm::cross(b - a, c - a).y > 0.0f);
+    }
+    // No cut is the single quad of makeGrid, vertex for vertex.
+    const MeshData plain = water::makeGridAt(3.0f, 4.0f, {});
+    const MeshData grid = water::makeGrid(3.0f, 4.0f, 1, 1);
+    REQUIRE(plain.vertices.size() == grid.vertices.size());
+    for (std::size_t i = 0; i < grid.vertices.size(); ++i) {
+        CHECK(plain.vertices[i].position == grid.vertices[i].position);
+        CHECK(plain.vertices[i].uv == grid.vertices[i].uv);
+    }
+    CHECK(plain.indices == grid.indices);
+    CHECK_THROWS_AS(water::makeGridAt(1.0f, 1.0f, {0.5f, 0.5f}), std::invalid_argument);
+    CHECK_THROWS_AS(water::makeGridAt(1.0f, 1.0f, {0.0f}), std::invalid_argument);
+    CHECK_THROWS_AS(water::makeGridAt(1.0f, 1.0f, {1.0f}), std::invalid_argument);
+    CHECK_THROWS_AS(water::makeGridAt(0.0f, 1.0f, {}), std::invalid_argument);
+}

@@ -56,6 +56,10 @@ bool WaterWorld::cameraBelow(const Frame& frame) const {
     return cameraBelowWater(frame.camera->position(), water_.height);
 }
 
+bool WaterWorld::cameraAtSurface(const Frame& frame) const {
+    return std::abs(frame.camera->position().y - water_.height) < clipOffset();
+}
+
 void WaterWorld::drawPasses(const Frame& frame, GpuTimer& timer) {
     const glm::vec3 eye = frame.camera->position();
     const bool below = cameraBelow(frame);
@@ -120,11 +124,10 @@ void WaterWorld::drawPasses(const Frame& frame, GpuTimer& timer) {
         // the clip offset of the plane (diving through it): it looks along the surface and
         // past the waves' backs into the far side, so it draws both sides.
         auto pass = timer.pass("scene");
-        const bool atSurface = std::abs(eye.y - water_.height) < offset;
         const glm::vec4 everything(0.0f, 0.0f, 0.0f, 1.0f);
-        drawSolids(
-            {frame.view, frame.projection, eye, atSurface ? everything : cameraSide, std::nullopt},
-            2, below);
+        drawSolids({frame.view, frame.projection, eye,
+                    cameraAtSurface(frame) ? everything : cameraSide, std::nullopt},
+                   2, below);
     }
     glDisable(GL_CLIP_DISTANCE0);
 }
@@ -134,8 +137,7 @@ void WaterWorld::drawSky(const Frame& frame, GpuTimer& timer) const {
     // clip offset of the plane (diving through it): past the back of a wave it may look into
     // the air, where, drawn only where nothing nearer is, the sky belongs and not the clear
     // colour.
-    const bool atSurface = std::abs(frame.camera->position().y - water_.height) < clipOffset();
-    if (cameraBelow(frame) && !atSurface) {
+    if (cameraBelow(frame) && !cameraAtSurface(frame)) {
         return;
     }
     auto pass = timer.pass("sky");

@@ -97,6 +97,9 @@ class WaterWorld {
     }
 
     bool cameraBelow(const Frame& frame) const;
+    // Within the clip offset of the plane (diving through it): the camera may see both sides
+    // past the waves, so the main pass draws both and the sky is drawn from below too.
+    bool cameraAtSurface(const Frame& frame) const;
     float waterHeight() const { return water_.height; }
     float reflectivity() const { return water_.reflectivity; }
     // passes.clipOffset, or the surface's reach where that is larger.

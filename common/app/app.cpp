@@ -799,12 +799,26 @@ bool underTool() {
 }
 #endif
 
-// Runs this same program again with malloc asking for transparent huge pages, when that would
-// help (see common/core/huge_pages.hpp): it more than halves the page faults of a chapter's
-// start-up, about 0.1-0.2 s for chapters 03-08. The process keeps its id, arguments and open
-// files; if the restart fails, the chapter simply goes on without huge pages. Not under a
-// debugger or valgrind; GLIBC_TUNABLES set to anything that names glibc.malloc.hugetlb (=0
-// to do without) also leaves the program as it started.
+}  // namespace
+
+int runChapter(int argc, char** argv, const ChapterFactory& makeChapter) {
+    const std::string program = programName(argc > 0 ? argv[0] : nullptr);
+    try {
+        return runChecked(argc, argv, makeChapter);
+    } catch (const UsageError& error) {
+        std::cerr << program << ": " << error.what() << "\n";
+        return 2;
+    } catch (const std::exception& error) {
+        std::cerr << program << ": " << error.what() << "\n";
+        return 1;
+    }
+}
+
+// See common/core/huge_pages.hpp for when it helps: about 0.1-0.2 s of start-up for chapters
+// 03-08. The process keeps its id, arguments and open files; if the restart fails, the chapter
+// simply goes on without huge pages. Not under a debugger or valgrind; GLIBC_TUNABLES set to
+// anything that names glibc.malloc.hugetlb (=0 to do without) also leaves the program as it
+// started.
 void restartWithHugePages(char** argv) {
 #if defined(WATER_HUGE_PAGES_BY_TUNABLE)
     std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
@@ -825,24 +839,6 @@ void restartWithHugePages(char** argv) {
 #else
     (void)argv;  // other systems and older glibc: nothing to ask
 #endif
-}
-
-}  // namespace
-
-int runChapter(int argc, char** argv, const ChapterFactory& makeChapter) {
-    if (argc > 0) {
-        restartWithHugePages(argv);
-    }
-    const std::string program = programName(argc > 0 ? argv[0] : nullptr);
-    try {
-        return runChecked(argc, argv, makeChapter);
-    } catch (const UsageError& error) {
-        std::cerr << program << ": " << error.what() << "\n";
-        return 2;
-    } catch (const std::exception& error) {
-        std::cerr << program << ": " << error.what() << "\n";
-        return 1;
-    }
 }
 
 }  // namespace water

@@ -124,7 +124,10 @@ class AdsLighting : public water::Chapter {
         glEnable(GL_DEPTH_TEST);
         glEnable(GL_CULL_FACE);
         glClearColor(0.06f, 0.07f, 0.09f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        // Depth and stencil share each pixel's 32-bit word (GL_DEPTH24_STENCIL8): clearing
+        // both lets the driver simply fill the buffer, where a clear of the depth alone must
+        // read every word to keep its stencil bits. Nothing here uses the stencil.
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
         lit_->use();
         lit_->setParams(*params_);

@@ -44,11 +44,17 @@ class Caustics : public water::Chapter {
                 "the complete scene, above and below.",
                 views,
                 {},
-                {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off"}, ""}};
+                {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off",
+                  "passes.refractionScale=0.5"},
+                 ""}};
     }
 
     void declare(water::Params& params) override {
         world_.declare(params);
+        // The finished scene's own choice, made by looking: the refraction at 0.4 of the
+        // window looks as it does at chapter 02's 0.5, above and below, and costs a third less
+        // (docs/08_caustics.md, "What it costs").
+        params.setDefault("passes.refractionScale", "0.4");
         optics_.declareIor(params);
         noise_.declare(params, /*panelsByDefault=*/false);
         waves_.declare(params, /*panelsByDefault=*/false);

@@ -251,6 +251,15 @@ void Params::set(const std::string& name, const std::string& text) {
     touch();
 }
 
+void Params::setDefault(const std::string& name, const std::string& text) {
+    set(name, text);
+    for (Param& p : params_) {
+        if (p.name == name) {
+            p.defaultValue = p.value();
+        }
+    }
+}
+
 void Params::restore(const std::string& name, const ParamValue& value) {
     const Param* p = find(name);
     // The member's type is the value's when the alternatives line up: float*, int*, ...

@@ -63,6 +63,9 @@ class Params {
 
     // Parses and sets one value from text, as `--set NAME=VALUE` gives it. Throws ParamError.
     void set(const std::string& name, const std::string& text);
+    // Gives a parameter declared elsewhere (a shared part's) a new default, as text like set():
+    // the value and the default shown by --list-params. Throws ParamError like set().
+    void setDefault(const std::string& name, const std::string& text);
     // Puts back a value taken with Param::value(), bit for bit (text would not: "%.7g" does
     // not give every float back). Throws ParamError for an unknown name or another type.
     void restore(const std::string& name, const ParamValue& value);

@@ -37,6 +37,23 @@ TEST_CASE("declaring a parameter sets the member to its default", "[params]") {
     CHECK_THROWS_AS(f.params.addBool("debug.insets", &f.enabled, false, "again"), std::logic_error);
 }
 
+TEST_CASE("a new default sets the value and the default, checked like set", "[params]") {
+    Fixture f;
+    f.params.setDefault("light.intensity", "2.5");
+    CHECK(f.intensity == 2.5f);
+    CHECK(std::get<float>(f.params.find("light.intensity")->defaultValue) == 2.5f);
+    CHECK(f.params.listing().find("light.intensity  2.5") != std::string::npos);
+    f.params.setDefault("shading.model", "phong");
+    CHECK(std::get<int>(f.params.find("shading.model")->defaultValue) == 0);
+    // A --set afterwards still wins; the default stays.
+    f.params.set("light.intensity", "0.5");
+    CHECK(f.intensity == 0.5f);
+    CHECK(std::get<float>(f.params.find("light.intensity")->defaultValue) == 2.5f);
+    CHECK_THROWS_AS(f.params.setDefault("light.intensity", "4"), ParamError);
+    CHECK_THROWS_AS(f.params.setDefault("no.such", "1"), ParamError);
+    CHECK(std::get<float>(f.params.find("light.intensity")->defaultValue) == 2.5f);
+}
+
 TEST_CASE("set parses each type", "[params]") {
     Fixture f;
     const unsigned before = f.params.revision();

@@ -204,7 +204,8 @@ foreach(view above below)
     water_golden_test(08_caustics ${view})
     water_golden_test(08_caustics ${view} VARIANT photons SET caustics.model=photons)
     water_golden_test(08_caustics ${view} AS 07_animated_water
-        SET caustics.model=bands caustics.intensity=0 passes.refractionScale=0.5)
+        SET caustics.model=bands caustics.intensity=0
+        passes.reflectionScale=0.5 passes.refractionScale=0.5)
 endforeach()
 water_golden_test(08_caustics below VARIANT compare SET caustics.compare=on)
 water_golden_test(08_caustics dive AT 3)

@@ -45,15 +45,16 @@ class Caustics : public water::Chapter {
                 views,
                 {},
                 {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off",
-                  "passes.refractionScale=0.5"},
+                  "passes.reflectionScale=0.5", "passes.refractionScale=0.5"},
                  ""}};
     }
 
     void declare(water::Params& params) override {
         world_.declare(params);
-        // The finished scene's own choice, made by looking: the refraction at 0.4 of the
-        // window looks as it does at chapter 02's 0.5, above and below, and costs a third less
-        // (docs/08_caustics.md, "What it costs").
+        // The finished scene's own choice, made by looking: the reflection and the refraction
+        // at 0.4 of the window look as they do at chapter 02's 0.5, above, below and from the
+        // surface, and cost a third less (docs/08_caustics.md, "What it costs").
+        params.setDefault("passes.reflectionScale", "0.4");
         params.setDefault("passes.refractionScale", "0.4");
         optics_.declareIor(params);
         noise_.declare(params, /*panelsByDefault=*/false);

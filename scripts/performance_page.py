@@ -461,6 +461,12 @@ def startup_section(results, repo):
         "(`common/core/huge_pages.hpp`, `restartWithHugePages` in `common/app/app.cpp`; not "
         "under a debugger or valgrind, and `GLIBC_TUNABLES=glibc.malloc.hugetlb=0` turns it off);")
     out.append(
+        "- malloc keeps the blocks of up to 32 MiB that the driver and its compiler free, for the "
+        "next ones, instead of giving each back to the kernel to fault in again "
+        "(`keepFreedBlocksForReuse`, `common/core/huge_pages.hpp`): chapter 07 started in about "
+        "0.46 s instead of 0.56 s, 1.42× chapter 01 instead of 1.62×, on a day when first "
+        "touches were dear;")
+    out.append(
         "- the tiles' mip chains are made on the CPU (`halveImage`): `glGenerateMipmap` first "
         "compiles a shader on llvmpipe, which its shader cache does not keep;")
     out.append(

@@ -10,6 +10,7 @@
 
 #include "common/core/camera.hpp"
 #include "common/core/cli.hpp"
+#include "common/core/huge_pages.hpp"
 #include "common/core/lesson_off.hpp"
 #include "common/core/params.hpp"
 #include "common/gl/gl_objects.hpp"
@@ -110,6 +111,7 @@ int run(int argc, char** argv) {
     if (argc > 0) {
         restartWithHugePages(argv);
     }
+    keepFreedBlocksForReuse();  // common/core/huge_pages.hpp
     return runChapter(argc, argv, [] { return std::make_unique<ChapterType>(); });
 }
 

@@ -1,5 +1,9 @@
 #include "common/core/huge_pages.hpp"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace water {
 
 std::optional<std::string> tunablesAskingForHugePages(const char* current,
@@ -17,6 +21,14 @@ std::optional<std::string> tunablesAskingForHugePages(const char* current,
         return std::nullopt;
     }
     return tunables + ":" + ask;  // tunables are separated by colons
+}
+
+bool keepFreedBlocksForReuse() {
+#if defined(__GLIBC__)
+    return mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024) == 1;
+#else
+    return false;
+#endif
 }
 
 }  // namespace water

@@ -20,3 +20,12 @@ TEST_CASE("huge pages are asked for only where the kernel gives them on request"
     CHECK_FALSE(tunablesAskingForHugePages(nullptr, "always madvise [never]\n"));
     CHECK_FALSE(tunablesAskingForHugePages(nullptr, ""));
 }
+
+TEST_CASE("malloc takes the setting that keeps freed blocks for reuse", "[huge_pages]") {
+#if defined(__GLIBC__)
+    // glibc refuses a threshold above 32 MiB on 64-bit systems (mallopt returns 0).
+    CHECK(keepFreedBlocksForReuse());
+#else
+    CHECK_FALSE(keepFreedBlocksForReuse());
+#endif
+}

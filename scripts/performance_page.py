@@ -464,8 +464,8 @@ def startup_section(results, repo):
         "- malloc keeps the blocks of up to 32 MiB that the driver and its compiler free, for the "
         "next ones, instead of giving each back to the kernel to fault in again "
         "(`keepFreedBlocksForReuse`, `common/core/huge_pages.hpp`): chapter 07 started in about "
-        "0.46 s instead of 0.56 s, 1.42× chapter 01 instead of 1.62×, on a day when first "
-        "touches were dear;")
+        "0.46 s instead of 0.56 s, 1.42× chapter 01 instead of 1.62× (the median of 9 "
+        "interleaved rounds);")
     out.append(
         "- the tiles' mip chains are made on the CPU (`halveImage`): `glGenerateMipmap` first "
         "compiles a shader on llvmpipe, which its shader cache does not keep;")

@@ -18,6 +18,16 @@
 #include <sys/mman.h>
 #endif
 
+// The Mersenne Twister's loops (a quarter of a fresh volume's time) are compiled twice, for
+// AVX2 (eight numbers at a time) and for any x86-64 (four), and the program takes the one its
+// processor runs when it starts (GCC's target_clones): the lattice in 3 ms instead of 5. Integer
+// arithmetic, so the same numbers. (The turbulence's loops, cloned too, were slower with AVX2.)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define WATER_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define WATER_AVX2_CLONES
+#endif
+
 namespace water {
 
 namespace {
@@ -456,6 +466,7 @@ Mt19937Blocks::Mt19937Blocks(std::uint32_t seed) {
     }
 }
 
+WATER_AVX2_CLONES
 void Mt19937Blocks::fillUnitFloats(float* out, std::size_t count) {
     while (count > 0) {
         if (next_ == kN) {
@@ -491,6 +502,7 @@ void Mt19937Blocks::discard(std::size_t count) {
     }
 }
 
+WATER_AVX2_CLONES
 void Mt19937Blocks::twist() {
     auto mix = [](std::uint32_t upper, std::uint32_t lower, std::uint32_t far) {
         const std::uint32_t y = (upper & 0x80000000u) | (lower & 0x7fffffffu);

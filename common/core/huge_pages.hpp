@@ -8,8 +8,9 @@
 // if the environment says so when the process starts: GLIBC_TUNABLES=glibc.malloc.hugetlb=1.
 // The driver's textures come from malloc, so this is the one way to reach them.
 //
-// The second helper keeps what is freed: by default glibc gives every block of 128 KiB or more
-// back to the kernel when it is freed, so the next such block is faulted in (and zeroed) anew.
+// The second helper keeps what is freed: by default glibc maps each block of 128 KiB or more
+// (a size it raises as it goes) on its own and gives it back to the kernel when it is freed,
+// so the next such block is faulted in, and zeroed, anew.
 #pragma once
 
 #include <optional>
@@ -28,8 +29,8 @@ std::optional<std::string> tunablesAskingForHugePages(const char* current,
 // Asks malloc to serve blocks of up to 32 MiB (the most glibc allows) from its heap, so that a
 // block freed is reused by the next one instead of going back to the kernel. The driver and
 // its compiler allocate and free many such blocks while a chapter starts: chapter 07 started in
-// 413 ms instead of 497 (median of 9), resident memory unchanged. Returns whether the
-// allocator took the setting (false where it is not glibc's).
+// 464 ms instead of 560 (median of 9 rounds taking turns), resident memory unchanged. Returns
+// whether the allocator took the setting (false where it is not glibc's).
 bool keepFreedBlocksForReuse();
 
 }  // namespace water

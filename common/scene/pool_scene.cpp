@@ -180,7 +180,7 @@ void PoolScene::drawSolids(const Program& solids, const Program& matte,
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     // The stencil too, though nothing uses it: depth and stencil share each 32-bit word, and
     // a clear of the depth alone must keep the stencil's bits of every pixel. llvmpipe then
-    // reads, masks and writes the whole buffer, 0.3 U of chapter 08's frame (chapter 01).
+    // reads, masks and writes the whole buffer: 0.3 U of chapter 08's frame (chapter 01's page).
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);

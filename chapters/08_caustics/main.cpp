@@ -32,12 +32,8 @@ namespace {
 class Caustics : public water::Chapter {
   public:
     water::ChapterInfo info() const override {
-        std::vector<water::CameraView> views = water::poolViews();
-        views.push_back(water::poolDiveView());
-        views.push_back({"surface", {-3.5f, 0.22f, 3.7f}, {-1.2f, 0.0f, 0.6f}});
-        for (const water::CameraView& view : water::poolSurfaceViews()) {
-            views.push_back(view);
-        }
+        std::vector<water::CameraView> views = water::AnimatedWater::views();
+        views.insert(views.begin() + 2, water::poolDiveView());  // after above and below
         return {"08_caustics",
                 "08 Caustics",
                 "Caustics - the seed's light bands and light gathered along refracted rays - and "
@@ -51,9 +47,7 @@ class Caustics : public water::Chapter {
 
     void declare(water::Params& params) override {
         world_.declare(params);
-        // The finished scene's own choice, made by looking: the reflection and the refraction
-        // at 0.4 of the window look as they do at chapter 02's 0.5, above, below and from the
-        // surface, and cost a third less (docs/08_caustics.md, "What it costs").
+        // The finished scene's own choice, made by looking (docs/08_caustics.md, "What it costs").
         params.setDefault("passes.reflectionScale", "0.4");
         params.setDefault("passes.refractionScale", "0.4");
         optics_.declareIor(params);
@@ -107,8 +101,7 @@ class Caustics : public water::Chapter {
             scene.set("poolWidth", 2.0f * world_.pool().layout().halfWidth);
             scene.set("floorY", world_.pool().layout().floorY);
         });
-        // One float channel: the gathering is one number (scene.frag reads .r), and a software
-        // renderer blends one 32-bit float faster than four halves.
+        // One float channel (scene.frag reads .r): llvmpipe blends it faster than four halves.
         causticsTarget_.emplace(GL_R32F);
         compareTarget_.emplace(GL_RGBA8);
     }

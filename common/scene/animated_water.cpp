@@ -8,6 +8,15 @@
 
 namespace water {
 
+std::vector<CameraView> AnimatedWater::views() {
+    std::vector<CameraView> views = poolViews();
+    views.push_back({"surface", {-3.5f, 0.22f, 3.7f}, {-1.2f, 0.0f, 0.6f}});
+    for (const CameraView& view : poolSurfaceViews()) {
+        views.push_back(view);
+    }
+    return views;
+}
+
 void AnimatedWater::declare(Params& params) {
     params
         .addFloat("animation.speed", &speed_, 1.0f, 0.0f, 4.0f,

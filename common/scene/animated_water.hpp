@@ -19,6 +19,9 @@ namespace water {
 
 class AnimatedWater {
   public:
+    // Chapter 07's views: the pool's, "surface" just above the crests where the floating
+    // objects cross the surface, and the surface's own.
+    static std::vector<CameraView> views();
     // animation.speed, sunlight.refracted, float.objects, float.model, float.damping.
     void declare(Params& params);
     // Adds the ball, the crate and the ring to the pool, and asks the waves to keep the

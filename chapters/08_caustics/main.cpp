@@ -40,9 +40,7 @@ class Caustics : public water::Chapter {
                 "the complete scene, above and below.",
                 views,
                 {},
-                {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off",
-                  "passes.reflectionScale=0.5", "passes.refractionScale=0.5"},
-                 ""}};
+                {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off"}, ""}};
     }
 
     void declare(water::Params& params) override {

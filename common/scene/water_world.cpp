@@ -3,6 +3,12 @@
 #include <cmath>
 
 namespace water {
+namespace {
+
+// A clip plane that keeps every point: 0x + 0y + 0z + 1 > 0.
+const glm::vec4 kKeepEverything(0.0f, 0.0f, 0.0f, 1.0f);
+
+}  // namespace
 
 void WaterWorld::declare(Params& params, bool insetsByDefault) {
     params.addFloat("water.height", &water_.height, 0.0f, -1.5f, 0.35f,
@@ -124,9 +130,8 @@ void WaterWorld::drawPasses(const Frame& frame, GpuTimer& timer) {
         // the clip offset of the plane (diving through it): it looks along the surface and
         // past the waves' backs into the far side, so it draws both sides.
         auto pass = timer.pass("scene");
-        const glm::vec4 everything(0.0f, 0.0f, 0.0f, 1.0f);
         drawSolids({frame.view, frame.projection, eye,
-                    cameraAtSurface(frame) ? everything : cameraSide, std::nullopt},
+                    cameraAtSurface(frame) ? kKeepEverything : cameraSide, std::nullopt},
                    2, below);
     }
     glDisable(GL_CLIP_DISTANCE0);
@@ -141,9 +146,9 @@ void WaterWorld::drawSky(const Frame& frame, GpuTimer& timer) const {
         return;
     }
     auto pass = timer.pass("sky");
-    const glm::vec4 everything(0.0f, 0.0f, 0.0f, 1.0f);  // the sky is never clipped
+    // The sky is never clipped.
     pool_->drawSky(skyProgram(), {frame.view, frame.projection, frame.camera->position(),
-                                  everything, std::nullopt});
+                                  kKeepEverything, std::nullopt});
 }
 
 void WaterWorld::useSurface(const Program& surface, const Frame& frame) const {

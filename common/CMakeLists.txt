@@ -19,7 +19,6 @@ add_library(water_core STATIC
     core/frame_clock.cpp
     core/height_normals.cpp
     core/height_windows.cpp
-    core/huge_pages.cpp
     core/image.cpp
     core/image_compose.cpp
     core/lesson_off.cpp

@@ -451,21 +451,8 @@ def startup_section(results, repo):
         "the OpenGL context, which chapter 01 pays too, are the largest part; beyond them, the "
         "first touch of the driver's new textures and framebuffers (page faults: a 256³ volume "
         "of halves is 32 MiB), compiling the shaders, and the noise and wave volumes. What "
-        "brought chapters 03–08 from about 2× chapter 01's time to within 1.5×:")
+        "keeps chapters 03–08 within 1.5× chapter 01's time:")
     out.append("")
-    out.append(
-        "- each chapter restarts itself once with `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` where "
-        "the kernel gives transparent huge pages only on request (`madvise` in "
-        "`/sys/kernel/mm/transparent_hugepage/enabled`), so that malloc, and through it the "
-        "driver's textures, faults 2 MiB at a time instead of 4 KiB "
-        "(`common/core/huge_pages.hpp`, `restartWithHugePages` in `common/app/app.cpp`; not "
-        "under a debugger or valgrind, and `GLIBC_TUNABLES=glibc.malloc.hugetlb=0` turns it off);")
-    out.append(
-        "- malloc keeps the blocks of up to 32 MiB that the driver and its compiler free, for the "
-        "next ones, instead of giving each back to the kernel to fault in again "
-        "(`keepFreedBlocksForReuse`, `common/core/huge_pages.hpp`): chapter 07 started in about "
-        "0.46 s instead of 0.56 s, 1.42× chapter 01 instead of 1.62× (the median of 9 "
-        "interleaved rounds);")
     out.append(
         "- the tiles' mip chains are made on the CPU (`halveImage`): `glGenerateMipmap` first "
         "compiles a shader on llvmpipe, which its shader cache does not keep;")

@@ -13,7 +13,6 @@ add_executable(unit_tests
     unit/test_frame_clock.cpp
     unit/test_height_normals.cpp
     unit/test_height_windows.cpp
-    unit/test_huge_pages.cpp
     unit/test_image.cpp
     unit/test_image_compose.cpp
     unit/test_lesson_off.cpp

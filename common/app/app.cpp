@@ -4,7 +4,6 @@
 #include "common/app/ui.hpp"
 #include "common/app/window.hpp"
 #include "common/core/frame_clock.hpp"
-#include "common/core/huge_pages.hpp"
 #include "common/core/image.hpp"
 #include "common/core/lesson_off.hpp"
 #include "common/core/split_view.hpp"
@@ -17,20 +16,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-// glibc 2.35 and later on Linux take GLIBC_TUNABLES=glibc.malloc.hugetlb (restartWithHugePages).
-#if defined(__linux__) && defined(__GLIBC__) && \
-    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
-#define WATER_HUGE_PAGES_BY_TUNABLE 1
-#include <unistd.h>
-#endif
 
 namespace water {
 
@@ -781,24 +772,6 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     return session.run();
 }
 
-#if defined(WATER_HUGE_PAGES_BY_TUNABLE)
-// Whether a debugger or a checking tool runs the program: a tracer (gdb, strace) shows in
-// /proc/self/status; valgrind preloads its core, and would lose the program at an exec.
-bool underTool() {
-    const char* preload = std::getenv("LD_PRELOAD");
-    if (preload != nullptr && std::string(preload).find("vgpreload") != std::string::npos) {
-        return true;
-    }
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);) {
-        if (line.rfind("TracerPid:", 0) == 0) {
-            return std::atoi(line.c_str() + 10) != 0;
-        }
-    }
-    return false;
-}
-#endif
-
 }  // namespace
 
 int runChapter(int argc, char** argv, const ChapterFactory& makeChapter) {
@@ -812,33 +785,6 @@ int runChapter(int argc, char** argv, const ChapterFactory& makeChapter) {
         std::cerr << program << ": " << error.what() << "\n";
         return 1;
     }
-}
-
-// See common/core/huge_pages.hpp for when it helps: about 0.1-0.2 s of start-up for chapters
-// 03-08. The process keeps its id, arguments and open files; if the restart fails, the chapter
-// simply goes on without huge pages. Not under a debugger or valgrind; GLIBC_TUNABLES set to
-// anything that names glibc.malloc.hugetlb (=0 to do without) also leaves the program as it
-// started.
-void restartWithHugePages(char** argv) {
-#if defined(WATER_HUGE_PAGES_BY_TUNABLE)
-    std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
-    std::string setting;
-    std::getline(file, setting);
-    const std::optional<std::string> tunables =
-        tunablesAskingForHugePages(std::getenv("GLIBC_TUNABLES"), setting);
-    if (!tunables || underTool() || setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) {
-        return;
-    }
-    // The program's own path, not /proc/self/exe itself, which would rename the process
-    // "exe" in ps and top.
-    std::error_code error;
-    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-    if (!error) {
-        execv(self.c_str(), argv);  // returns only on failure
-    }
-#else
-    (void)argv;  // other systems and older glibc: nothing to ask
-#endif
 }
 
 }  // namespace water

@@ -10,7 +10,6 @@
 
 #include "common/core/camera.hpp"
 #include "common/core/cli.hpp"
-#include "common/core/huge_pages.hpp"
 #include "common/core/lesson_off.hpp"
 #include "common/core/params.hpp"
 #include "common/gl/gl_objects.hpp"
@@ -96,22 +95,12 @@ using ChapterFactory = std::function<std::unique_ptr<Chapter>()>;
 
 // Runs a chapter: returns the process exit status (0 success, 2 bad usage, 1 failure).
 // The chapter is made inside, so its GL objects go before the GL context does. A test may
-// call it in its own process: it never replaces the program that calls it.
+// call it in its own process.
 int runChapter(int argc, char** argv, const ChapterFactory& makeChapter);
-
-// Starts this same program again, once, with malloc asking for transparent huge pages, when
-// that would help: it more than halves a chapter's start-up page faults. Returns when it does
-// not (or cannot) restart. Only for a chapter's own main(), through run<>() below: whatever
-// program calls it is the one started again, with the same arguments.
-void restartWithHugePages(char** argv);
 
 // A chapter's main(): `return water::run<MyChapter>(argc, argv);`
 template <typename ChapterType>
 int run(int argc, char** argv) {
-    if (argc > 0) {
-        restartWithHugePages(argv);
-    }
-    keepFreedBlocksForReuse();  // common/core/huge_pages.hpp
     return runChapter(argc, argv, [] { return std::make_unique<ChapterType>(); });
 }
 

@@ -35,7 +35,7 @@
 #include <unistd.h>
 #endif
 
-#include "common/core/noise.hpp"
+#include "chapters/03_noise/noise.hpp"
 #include "tests/noise_reference.hpp"
 
 namespace {

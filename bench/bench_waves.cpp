@@ -1,6 +1,6 @@
-// Benchmark: the height volume of chapter 04 (common/core/waves.cpp's fillWaveVolume) against
-// its literal reference (tests/waves_reference.hpp, one texel at a time, one thread), in the same
-// run, on the same turbulence. Exits 1 if they differ by more than 1e-5 anywhere.
+// Benchmark: the height volume of chapter 04 (chapters/04_sine_waves/waves.cpp's fillWaveVolume)
+// against its literal reference (tests/waves_reference.hpp, one texel at a time, one thread), in
+// the same run, on the same turbulence. Exits 1 if they differ by more than 1e-5 anywhere.
 //
 //   bench_waves [--size N] [--preset NAME]     (N a power of two in 16..256, default 256)
 //
@@ -16,8 +16,8 @@
 #include <string>
 #include <thread>
 
-#include "common/core/noise.hpp"
-#include "common/core/waves.hpp"
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
 #include "tests/waves_reference.hpp"
 
 namespace {

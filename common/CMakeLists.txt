@@ -1,44 +1,29 @@
-# The shared library every chapter links, in four layers, each a target and a folder:
-#   water_core   core/   pure C++ (math, command line, parameters, images, noise, waves,
-#                        normals): no GL,
-#                        unit-tested without a context (test label "unit")
-#   water_gl     gl/     OpenGL wrappers: objects, shaders, textures, meshes, timers
+# The shared library every chapter links: what no chapter teaches, in three layers, each a
+# target and a folder:
+#   water_core   core/   pure C++ (command line, parameters, camera, meshes, images, the
+#                        procedural pool assets, plots): no GL, unit-tested without a context
+#                        (test label "unit")
+#   water_gl     gl/     OpenGL wrappers: objects, shaders, meshes, timers, texture insets
 #                        (tested on the driver, label "gl")
-#   water_app    app/    the run loop, the window and the UI panel
-#   water_scene  scene/  the pool world of the water chapters and the techniques frozen
-#                        after the chapter that teaches them (passes, noise field, insets)
-# Each layer uses only the layers above it in this list.
+#   water_app    app/    the run loop, the window, the UI panel and the calibration pass
+# Each layer uses only the layers above it in this list. The chapters' lessons stand on them
+# (chapters/NN_name/, cmake/WaterTargets.cmake).
 
 add_library(water_core STATIC
     core/bitmap_font.cpp
     core/camera.cpp
-    core/caustics.cpp
     core/cli.cpp
-    core/floating.cpp
-    core/fog.cpp
     core/frame_clock.cpp
-    core/height_normals.cpp
-    core/height_windows.cpp
     core/image.cpp
     core/image_compose.cpp
     core/lesson_off.cpp
-    core/lighting.cpp
     core/mesh_data.cpp
-    core/noise.cpp
-    core/nrrd.cpp
-    core/optics.cpp
     core/params.cpp
     core/plot.cpp
     core/procedural.cpp
     core/shader_source.cpp
     core/slices.cpp
-    core/split_view.cpp
-    core/underwater_light.cpp
-    core/volume_sampler.cpp
-    core/wave_plot.cpp
-    core/wave_settings.cpp
-    core/water_math.cpp
-    core/waves.cpp)
+    core/split_view.cpp)
 target_include_directories(water_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(water_core PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB water_warnings)
 target_compile_definitions(water_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
@@ -47,8 +32,8 @@ add_library(water_gl STATIC
     gl/gl_objects.cpp
     gl/gpu_timer.cpp
     gl/mesh.cpp
-    gl/noise_texture.cpp
-    gl/shader.cpp)
+    gl/shader.cpp
+    gl/texture_insets.cpp)
 target_link_libraries(water_gl PUBLIC water_core glad OpenGL::GL PRIVATE water_warnings)
 
 add_library(water_app STATIC
@@ -61,17 +46,3 @@ target_link_libraries(water_app PUBLIC water_gl PkgConfig::IMGUI PRIVATE glfw wa
 # ImGui's headers are third-party: keep their warnings out of ours.
 target_include_directories(water_app SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS})
 target_compile_definitions(water_app PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
-
-add_library(water_scene STATIC
-    scene/object_uniforms.cpp
-    scene/pool_scene.cpp
-    scene/animated_water.cpp
-    scene/floating_objects.cpp
-    scene/noise_field.cpp
-    scene/water_world.cpp
-    scene/wave_field.cpp
-    scene/wave_normals.cpp
-    scene/wave_texture.cpp
-    scene/water_optics.cpp
-    scene/texture_insets.cpp)
-target_link_libraries(water_scene PUBLIC water_app PRIVATE water_warnings)

@@ -32,7 +32,7 @@ add_executable(unit_tests
     unit/test_wave_plot.cpp
     unit/test_wave_settings.cpp
     unit/test_waves.cpp)
-target_link_libraries(unit_tests PRIVATE water_core Catch2::Catch2 water_warnings)
+target_link_libraries(unit_tests PRIVATE lesson08_math Catch2::Catch2 water_warnings)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 # Tests on the real driver: each GLSL helper against its C++ twin, the noise texture,
@@ -55,7 +55,7 @@ add_executable(gl_tests
     gl/test_parity_waves.cpp
     gl/test_shader_errors.cpp)
 target_include_directories(gl_tests PRIVATE gl)
-target_link_libraries(gl_tests PRIVATE water_scene Catch2::Catch2 water_warnings)
+target_link_libraries(gl_tests PRIVATE lesson08 Catch2::Catch2 water_warnings)
 target_compile_definitions(gl_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
 catch_discover_tests(gl_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
 
@@ -77,13 +77,13 @@ add_executable(plot_probe tools/plot_probe.cpp)
 target_link_libraries(plot_probe PRIVATE water_core water_warnings)
 # Reads chapter 05's normal view back and compares it with the C++ twins.
 add_executable(normal_probe tools/normal_probe.cpp)
-target_link_libraries(normal_probe PRIVATE water_core water_warnings)
+target_link_libraries(normal_probe PRIVATE lesson08_math water_warnings)
 # Reads chapter 07's floating ball's waterline back and compares it with the CPU's water.
 add_executable(waterline_probe tools/waterline_probe.cpp)
-target_link_libraries(waterline_probe PRIVATE water_core water_warnings)
+target_link_libraries(waterline_probe PRIVATE lesson08_math water_warnings)
 # Reads chapter 06's Fresnel weight back at known view angles.
 add_executable(fresnel_probe tools/fresnel_probe.cpp)
-target_link_libraries(fresnel_probe PRIVATE water_core water_warnings)
+target_link_libraries(fresnel_probe PRIVATE lesson08_math water_warnings)
 
 # Golden images: each chapter and view rendered small at a fixed time, compared with
 # tests/golden/<chapter>_<view>.png. scripts/update-golden.sh regenerates them on purpose.
@@ -139,7 +139,7 @@ water_golden_test(02_reflection_refraction above)
 water_golden_test(02_reflection_refraction below)
 water_golden_test(03_noise above)
 water_golden_test(03_noise below)
-# Chapter 03 draws chapter 02's passes with common/scene/water_world.cpp.
+# Chapter 03 draws chapter 02's passes with chapters/02_reflection_refraction/pool_water.cpp.
 foreach(view above below)
     water_golden_test(03_noise ${view} AS 02_reflection_refraction
         SET noise.panels=off noise.onWater=0 passes.insets=on)
@@ -197,7 +197,7 @@ set_tests_properties(
     PROPERTIES LABELS "gl;golden" ENVIRONMENT "${WATER_MESA_ENV}")
 
 # Chapter 08 draws chapter 07's animation, light and floating with
-# common/scene/animated_water.cpp and shaders/common/light/: without caustics it is chapter 07.
+# chapters/07_animated_water/animated_water.cpp and shaders/common/light/: without caustics it is chapter 07.
 # Its own pictures: both models, the comparison, and the dive at the crossing.
 foreach(view above below)
     water_golden_test(08_caustics ${view})
@@ -209,8 +209,8 @@ endforeach()
 water_golden_test(08_caustics below VARIANT compare SET caustics.compare=on)
 water_golden_test(08_caustics dive AT 3)
 
-# Chapter 07 draws chapter 06's water with common/scene/water_optics.cpp and
-# shaders/common/optics/: with the sun unbent (as in chapter 06), no floating objects and the waves' own
+# Chapter 07 draws chapter 06's water with chapters/06_fresnel_fog/optical_water.cpp and
+# shaders/06_fresnel_fog/: with the sun unbent (as in chapter 06), no floating objects and the waves' own
 # speed, it is chapter 06. Its own pictures at two times: the waves and the objects move.
 foreach(view above below surface)
     water_golden_test(07_animated_water ${view})
@@ -221,7 +221,7 @@ foreach(view above below)
         SET sunlight.refracted=off float.objects=off fresnel.plot=on)
 endforeach()
 
-# Chapter 06 draws chapter 05's normals with common/scene/wave_normals.cpp: with chapter 02's
+# Chapter 06 draws chapter 05's normals with chapters/05_wave_normals/lit_waves.cpp: with chapter 02's
 # fixed mix, no distortion and no fog, it is chapter 05.
 foreach(view above below up)
     water_golden_test(06_fresnel_fog ${view})
@@ -232,7 +232,7 @@ foreach(view above below)
             fresnel.plot=off)
 endforeach()
 
-# Chapter 05 draws chapter 04's waves with common/scene/wave_field.cpp: without its lighting,
+# Chapter 05 draws chapter 04's waves with chapters/04_sine_waves/sine_wave_water.cpp: without its lighting,
 # and with chapter 04's panels, it is chapter 04.
 foreach(view above below)
     water_golden_test(05_wave_normals ${view})
@@ -241,7 +241,7 @@ foreach(view above below)
 endforeach()
 water_golden_test(05_wave_normals up)
 
-# Chapter 04 draws chapter 03's noise with common/scene/noise_field.cpp: with the waves out of
+# Chapter 04 draws chapter 03's noise with chapters/03_noise/noisy_water.cpp: with the waves out of
 # the volume, the time fixed at the slice, the flat water and no plot, it is chapter 03.
 foreach(view above below)
     water_golden_test(04_sine_waves ${view})
@@ -464,17 +464,24 @@ water_cli_test(NAME "compare.sh a parameter of one chapter goes to it alone" SCR
         -o ${CMAKE_CURRENT_BINARY_DIR}/compare_routed.png)
 
 # scripts/chapter-diff.sh: the lesson as a diff, and the chapters' machine-read headers.
-water_cli_test(NAME "chapter-diff 02 03 names the files chapter 03 introduced" SCRIPT chapter-diff.sh
+# The lesson's files come from the chapter's folders themselves; the main.cpp diff comes last.
+water_cli_test(NAME "chapter-diff 02 03 shows the files chapter 03 adds" SCRIPT chapter-diff.sh
     EXIT 0
-    OUTPUT "new in chapter 03:\n  shaders/03_noise/stage.frag.*\\+\\+\\+ chapters/03_noise/main.cpp.*common/ files chapter 03 introduced[^\n]*\n  common/core/noise.cpp\n  common/gl/noise_texture.cpp"
+    OUTPUT "new in chapter 03:\n  chapters/03_noise/CMakeLists.txt .*  chapters/03_noise/noise.cpp .*  shaders/03_noise/water.frag .*\\+\\+\\+ chapters/03_noise/noise.cpp.*\\+\\+\\+ shaders/03_noise/water.frag.*--- chapters/02_reflection_refraction/main.cpp\n\\+\\+\\+ chapters/03_noise/main.cpp"
     ARGS 02 03)
+water_cli_test(NAME "chapter-diff 02 04 shows the files of chapters 03 and 04" SCRIPT chapter-diff.sh
+    EXIT 0
+    OUTPUT "new in chapters 03-04:\n  chapters/03_noise/CMakeLists.txt .*  chapters/04_sine_waves/waves.cpp "
+    ARGS 02 04)
 water_cli_test(NAME "chapter-diff --stat" SCRIPT chapter-diff.sh EXIT 0
-    OUTPUT "chapters/03_noise/main.cpp +\\+[0-9]+ -[0-9]+.*stage.frag +\\+[0-9]+ -0 \\(new\\).*4 files, \\+[0-9]+ -[0-9]+ lines"
+    OUTPUT "chapters/03_noise/main.cpp +\\+[0-9]+ -[0-9]+\n.*noise.cpp +\\+[0-9]+ -0 \\(new\\).*[0-9]+ files, \\+[0-9]+ -[0-9]+ lines"
     ARGS 02 03 --stat)
+water_cli_test(NAME "chapter-diff a chapter before the other" SCRIPT chapter-diff.sh EXIT 2
+    OUTPUT "chapter 02 does not come after chapter 03" ARGS 03 02)
 water_cli_test(NAME "chapter-diff no such chapter" SCRIPT chapter-diff.sh EXIT 2
     OUTPUT "no chapter '42'" ARGS 02 42)
 water_cli_test(NAME "chapter headers name files that exist" SCRIPT chapter-diff.sh EXIT 0
-    OUTPUT "ok: chapters/03_noise/main.cpp names common/core/noise.cpp" ARGS --check)
+    OUTPUT "ok: chapters/03_noise/main.cpp names chapters/03_noise/noise.cpp" ARGS --check)
 add_test(NAME "cli: chapter-diff --check names each faulty header"
     COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/chapter-diff.sh
         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chapter_headers
@@ -626,7 +633,7 @@ water_cli_test(NAME "05 threePoint has an error" CHAPTER 05_wave_normals GL EXIT
 # Chapter 06: the Fresnel weight read back at known angles on flat water, above (1 -> 1.333:
 # 0.048 at 59 degrees to 0.26 at 76) and below (1.333 -> 1: 0.02 at 25 degrees, 0.39 at 47.6,
 # 1 past the critical angle of 48.6: Snell's window); the eyes and targets are the views above
-# and up (common/scene/pool_scene.cpp).
+# and up (chapters/02_reflection_refraction/pool_scene.cpp).
 water_probe_test(NAME "06 Fresnel above: the reflection grows towards grazing" CHAPTER 06_fresnel_fog
     ARGS --headless --size 640x360 --time 2 --set fresnel.view=weight --set waves.height=0
     PROBE fresnel_probe -0.8,3,8.2 0.2,-1,-0.8 1.333 0.5,-3 -2,1 2.5,2.5 0,3.2 -3,-3.5)
@@ -762,4 +769,4 @@ water_shader_fault_test("missing shader names its path" 01_ads_lighting
 water_shader_fault_test("compile error names file and line" 01_ads_lighting
     01_ads_lighting/object.frag broken "01_ads_lighting/object.frag:3: error")
 water_shader_fault_test("error in an included file names that file" 02_reflection_refraction
-    common/water.glsl broken "common/water.glsl:3: error")
+    02_reflection_refraction/water.glsl broken "02_reflection_refraction/water.glsl:3: error")

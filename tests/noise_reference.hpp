@@ -1,5 +1,5 @@
 // The literal reference for the noise volume: a direct, per-texel transcription
-// of the definition in common/core/noise.hpp, written to be read and trusted rather
+// of the definition in chapters/03_noise/noise.hpp, written to be read and trusted rather
 // than to be fast. Test-only (used by tests/unit/test_noise.cpp and
 // bench/bench_noise.cpp). Arithmetic is in double.
 #pragma once
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <random>
 
-#include "common/core/noise.hpp"
+#include "chapters/03_noise/noise.hpp"
 
 namespace water::reference {
 

@@ -1,14 +1,14 @@
-// The literal reference for the height volume of common/core/waves.hpp: one texel at a time,
-// straight from the definition, in double, with std::pow on the integer exponent. Written to be
-// read and trusted rather than to be fast. Test-only (tests/unit/test_waves.cpp,
+// The literal reference for the height volume of chapters/04_sine_waves/waves.hpp: one texel at a
+// time, straight from the definition, in double, with std::pow on the integer exponent. Written to
+// be read and trusted rather than to be fast. Test-only (tests/unit/test_waves.cpp,
 // bench/bench_waves.cpp).
 #pragma once
 
 #include <cmath>
 #include <vector>
 
-#include "common/core/noise.hpp"
-#include "common/core/waves.hpp"
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
 
 namespace water::reference {
 

@@ -111,12 +111,13 @@ bool drawParam(Param& p) {
             changed = ImGui::ColorEdit3(label, glm::value_ptr(*std::get<glm::vec3*>(p.target)));
             break;
         case ParamType::Choice: {
-            int* v = std::get<int*>(p.target);
-            if (ImGui::BeginCombo(label, p.choices.at(static_cast<std::size_t>(*v)).c_str())) {
+            const ChoiceTarget& choice = std::get<ChoiceTarget>(p.target);
+            const int v = choice.index();
+            if (ImGui::BeginCombo(label, p.choices.at(static_cast<std::size_t>(v)).c_str())) {
                 for (std::size_t i = 0; i < p.choices.size(); ++i) {
-                    const bool selected = static_cast<int>(i) == *v;
+                    const bool selected = static_cast<int>(i) == v;
                     if (ImGui::Selectable(p.choices[i].c_str(), selected)) {
-                        *v = static_cast<int>(i);
+                        choice.select(static_cast<int>(i));
                         changed = true;
                     }
                 }

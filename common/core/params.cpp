@@ -37,7 +37,11 @@ Param makeParam(std::string name, std::string meaning, ParamType type, T* target
     p.name = std::move(name);
     p.meaning = std::move(meaning);
     p.type = type;
-    p.target = target;
+    if constexpr (std::is_same_v<T, ChoiceTarget>) {
+        p.target = *target;
+    } else {
+        p.target = target;
+    }
     p.defaultValue = value;
     return p;
 }
@@ -92,13 +96,24 @@ std::string Param::valueText() const {
             return formatNumber(c.r) + "," + formatNumber(c.g) + "," + formatNumber(c.b);
         }
         case ParamType::Choice:
-            return choices.at(static_cast<std::size_t>(*std::get<int*>(target)));
+            return choices.at(static_cast<std::size_t>(std::get<ChoiceTarget>(target).index()));
     }
     return {};
 }
 
 ParamValue Param::value() const {
-    return std::visit([](auto* member) { return ParamValue(*member); }, target);
+    if (const auto* choice = std::get_if<ChoiceTarget>(&target)) {
+        return ParamValue(choice->index());
+    }
+    return std::visit(
+        [](const auto& member) -> ParamValue {
+            if constexpr (std::is_pointer_v<std::decay_t<decltype(member)>>) {
+                return ParamValue(*member);
+            } else {
+                return ParamValue(member.index());
+            }
+        },
+        target);
 }
 
 std::string Param::rangeText() const {
@@ -169,11 +184,12 @@ Param& Params::addColor(std::string name, glm::vec3* value, glm::vec3 defaultVal
         makeParam(std::move(name), std::move(meaning), ParamType::Color, value, defaultValue));
 }
 
-Param& Params::addChoice(std::string name, int* value, std::vector<std::string> choices,
-                         int defaultIndex, std::string meaning) {
-    *value = defaultIndex;
+Param& Params::addChoiceTarget(std::string name, ChoiceTarget target,
+                               std::vector<std::string> choices, int defaultIndex,
+                               std::string meaning) {
+    target.select(defaultIndex);
     Param p =
-        makeParam(std::move(name), std::move(meaning), ParamType::Choice, value, defaultIndex);
+        makeParam(std::move(name), std::move(meaning), ParamType::Choice, &target, defaultIndex);
     p.choices = std::move(choices);
     return add(std::move(p));
 }
@@ -241,7 +257,7 @@ void Params::set(const std::string& name, const std::string& text) {
             if (it == p.choices.end()) {
                 throw ParamError(bad + "one of " + p.rangeText());
             }
-            *std::get<int*>(p.target) = static_cast<int>(it - p.choices.begin());
+            std::get<ChoiceTarget>(p.target).select(static_cast<int>(it - p.choices.begin()));
             break;
         }
     }
@@ -262,13 +278,25 @@ void Params::setDefault(const std::string& name, const std::string& text) {
 
 void Params::restore(const std::string& name, const ParamValue& value) {
     const Param* p = find(name);
-    // The member's type is the value's when the alternatives line up: float*, int*, ...
-    if (p == nullptr || p->target.index() != value.index()) {
+    // The member's type is the value's when the alternatives line up: float*, int*, ...; a
+    // choice's value is its index (an int).
+    const auto* choice = p == nullptr ? nullptr : std::get_if<ChoiceTarget>(&p->target);
+    if (p == nullptr || (choice == nullptr && p->target.index() != value.index()) ||
+        (choice != nullptr && !std::holds_alternative<int>(value))) {
         throw ParamError("cannot restore '" + name + "': no such parameter of that type");
     }
-    std::visit(
-        [&](auto* member) { *member = std::get<std::remove_pointer_t<decltype(member)>>(value); },
-        p->target);
+    if (choice != nullptr) {
+        choice->select(std::get<int>(value));
+    } else {
+        std::visit(
+            [&](const auto& member) {
+                if constexpr (std::is_pointer_v<std::decay_t<decltype(member)>>) {
+                    *member =
+                        std::get<std::remove_pointer_t<std::decay_t<decltype(member)>>>(value);
+                }
+            },
+            p->target);
+    }
     touch();
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -24,11 +25,22 @@ enum class ParamType { Float, Int, Bool, Color, Choice };
 // A parameter's value as the member holds it (Choice: the index, an int).
 using ParamValue = std::variant<float, int, bool, glm::vec3>;
 
+// The member a choice parameter is bound to: an enum (or an int), read and written as the index
+// of its choice in the list, so that code compares the enum's names, never the list's order.
+struct ChoiceTarget {
+    void* member = nullptr;
+    int (*read)(const void* member) = nullptr;
+    void (*write)(void* member, int index) = nullptr;
+
+    int index() const { return read(member); }
+    void select(int index) const { write(member, index); }
+};
+
 struct Param {
     std::string name;     // "light.intensity": also the GLSL uniform name
     std::string meaning;  // one line, shown in --list-params and as the UI tooltip
     ParamType type = ParamType::Float;
-    std::variant<float*, int*, bool*, glm::vec3*> target;  // the chapter's member
+    std::variant<float*, int*, bool*, glm::vec3*, ChoiceTarget> target;  // the chapter's member
     ParamValue defaultValue;
     double min = 0.0;  // Float and Int
     double max = 0.0;
@@ -41,7 +53,7 @@ struct Param {
     std::function<void()> onChange;
 
     std::string valueText() const;  // the current value as --set would take it
-    ParamValue value() const;       // the current value, exactly
+    ParamValue value() const;       // the current value, exactly (a choice: its index)
     std::string rangeText() const;  // "0..1", "on|off", "gold|silver|..."
 };
 
@@ -58,8 +70,23 @@ class Params {
     Param& addBool(std::string name, bool* value, bool defaultValue, std::string meaning);
     Param& addColor(std::string name, glm::vec3* value, glm::vec3 defaultValue,
                     std::string meaning);
-    Param& addChoice(std::string name, int* value, std::vector<std::string> choices,
-                     int defaultIndex, std::string meaning);
+    // A choice bound to an enum whose values are 0, 1, ... in the order of `choices` (or to an
+    // int, the index itself).
+    template <typename Choice>
+    Param& addChoice(std::string name, Choice* value, std::vector<std::string> choices,
+                     Choice defaultValue, std::string meaning) {
+        static_assert(std::is_enum_v<Choice> || std::is_same_v<Choice, int>,
+                      "a choice is bound to an enum or an int");
+        const ChoiceTarget target{value,
+                                  [](const void* member) {
+                                      return static_cast<int>(*static_cast<const Choice*>(member));
+                                  },
+                                  [](void* member, int index) {
+                                      *static_cast<Choice*>(member) = static_cast<Choice>(index);
+                                  }};
+        return addChoiceTarget(std::move(name), target, std::move(choices),
+                               static_cast<int>(defaultValue), std::move(meaning));
+    }
 
     // Parses and sets one value from text, as `--set NAME=VALUE` gives it. Throws ParamError.
     void set(const std::string& name, const std::string& text);
@@ -86,6 +113,8 @@ class Params {
 
   private:
     Param& add(Param param);
+    Param& addChoiceTarget(std::string name, ChoiceTarget target, std::vector<std::string> choices,
+                           int defaultIndex, std::string meaning);
     std::vector<Param> params_;
     unsigned revision_ = 0;
 };

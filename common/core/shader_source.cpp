@@ -50,7 +50,11 @@ void expand(const std::string& path, const std::string& text, const std::string&
             line.pop_back();
         }
         std::smatch match;
-        if (std::regex_match(line, match, includeLine)) {
+        if (depth > 0 && line.rfind("#version", 0) == 0) {
+            // An included file's own #version line: one chapter's shader may include another's
+            // whole, and only the top file's #version may stand (as its first line).
+            out.text += "\n";
+        } else if (std::regex_match(line, match, includeLine)) {
             const std::string included = resolveInclude(path, match[1].str(), root);
             if (std::find(out.files.begin(), out.files.end(), included) == out.files.end()) {
                 const int includedIndex = static_cast<int>(out.files.size());

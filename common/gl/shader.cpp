@@ -110,6 +110,11 @@ void Program::set(const std::string& name, const glm::mat4& v) const {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(v));
 }
 
+void Program::setTexture(const std::string& sampler, const Texture& texture, int unit) const {
+    texture.bind(unit);
+    set(sampler, unit);
+}
+
 void Program::setParams(const Params& params) const {
     for (const Param& p : params.all()) {
         if (!p.uniform) {
@@ -120,8 +125,10 @@ void Program::setParams(const Params& params) const {
                 set(p.name, *std::get<float*>(p.target));
                 break;
             case ParamType::Int:
-            case ParamType::Choice:
                 set(p.name, *std::get<int*>(p.target));
+                break;
+            case ParamType::Choice:
+                set(p.name, std::get<ChoiceTarget>(p.target).index());
                 break;
             case ParamType::Bool:
                 set(p.name, *std::get<bool*>(p.target));
@@ -137,7 +144,7 @@ ShaderLibrary::ShaderLibrary(std::string root, std::string chapterDir)
     : root_(std::move(root)), chapterDir_(std::move(chapterDir)) {}
 
 std::string ShaderLibrary::path(const std::string& name) const {
-    return name.rfind("common/", 0) == 0 ? root_ + "/" + name : chapterDir_ + "/" + name;
+    return root_ + "/" + name;
 }
 
 std::filesystem::file_time_type ShaderLibrary::newestTime(const Program& program) const {

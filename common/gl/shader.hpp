@@ -3,6 +3,7 @@
 #pragma once
 
 #include "common/core/params.hpp"
+#include "common/core/shader_defines.hpp"
 #include "common/core/shader_source.hpp"
 #include "common/gl/gl_objects.hpp"
 
@@ -38,6 +39,8 @@ class Program {
     void set(const std::string& name, glm::vec3 v) const;
     void set(const std::string& name, glm::vec4 v) const;
     void set(const std::string& name, const glm::mat4& v) const;
+    // Binds `texture` to texture unit `unit` and points the sampler `sampler` at it.
+    void setTexture(const std::string& sampler, const Texture& texture, int unit) const;
     // Every parameter whose `uniform` flag is set, under its own name ("light.intensity" is
     // the member `intensity` of a uniform struct `light`).
     void setParams(const Params& params) const;
@@ -55,16 +58,22 @@ class Program {
 // Loads a chapter's programs from its shader folder and reloads them when a file changes.
 class ShaderLibrary {
   public:
-    // chapterDir: <root>/<chapter id>; includes resolve against root.
+    // root: the shader folder (includes resolve against it too); chapterDir: <root>/<chapter id>.
     ShaderLibrary(std::string root, std::string chapterDir);
 
-    // Loads chapterDir/vertex and chapterDir/fragment; names may also start with "common/"
-    // to take a shared file from the root. The reference stays valid across reloads.
+    // Loads <root>/vertex and <root>/fragment: names are relative to the shader root, so that
+    // a chapter uses an earlier chapter's shaders by their folder ("02_reflection_refraction/
+    // scene.vert") and the shared ones by "common/...". The reference stays valid across
+    // reloads.
     // `defines` ("#define NAME VALUE" lines) make a variant (common/core/shader_source.hpp,
     // addDefines); loading the same files with the same defines again gives the same program,
     // so a chapter may ask for the variant its settings need in every frame.
     Program& load(const std::string& vertex, const std::string& fragment,
                   const std::string& defines = "");
+    Program& load(const std::string& vertex, const std::string& fragment,
+                  const ShaderDefines& defines) {
+        return load(vertex, fragment, defines.text());
+    }
 
     // Rebuilds every program whose files changed since it was built. A program that fails
     // keeps its last good version; the error is kept in lastError() until a good build.

@@ -1,7 +1,7 @@
 #version 330 core
 // Per-fragment ADS lighting in world space:
 //   I = I_global*k_a + I_light*k_d*max(N.L,0) + I_light*k_s*max(R.V,0)^alpha
-#include "common/lighting.glsl"
+#include "01_ads_lighting/lighting.glsl"
 
 in vec3 worldPosition;
 in vec3 worldNormal;

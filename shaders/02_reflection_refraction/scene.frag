@@ -1,39 +1,70 @@
 #version 330 core
-#ifndef MATTE
-#define MATTE 0
+// The pool's solids, lit by the sun with chapter 01's ADS terms and the tile texture as their
+// ambient and diffuse colour. Five steps of it are functions that a later chapter may change
+// (its scene.frag defines them, each under its guard, and then includes this file; the first
+// definition of a step wins, so this file's own versions fill only the steps left alone):
+//
+//   vec2 textureCoordinate(vec2 uv, vec3 worldPosition)        SCENE_TEXTURE_COORDINATE
+//       where the tile texture is read (chapter 06's textbook distortion moves it);
+//   vec3 shadingNormal(vec3 normal, vec3 worldPosition)        SCENE_SHADING_NORMAL
+//       the normal the light sees (chapter 06's textbook model bends it with the waves);
+//   vec3 sunLightAt(vec3 worldPosition, out vec3 toSun)        SCENE_SUN_LIGHT
+//       the sunlight that reaches the point and where it comes from (chapter 07: under water,
+//       the sun refracted through the waves);
+//   vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 sunLight,
+//                   vec3 toSun)                                SCENE_EXTRA_LIGHT
+//       light added on top of the ADS terms (chapter 08: caustics);
+//   vec3 alongView(vec3 color, vec3 worldPosition)             SCENE_ALONG_VIEW
+//       what lies between the camera and the point does to its colour (chapter 06: fog).
+//
+// Every pass sets `pass` (0 reflection, 1 refraction, 2 the camera's view) and `cameraBelow`
+// (the real camera, in every pass).
+#include "02_reflection_refraction/scene_surface.glsl"
+
+#ifndef SCENE_TEXTURE_COORDINATE
+vec2 textureCoordinate(vec2 uv, vec3 worldPosition) {
+    return uv;
+}
 #endif
-// Chapter 01's ADS lighting, now from the sun (a directional light), with the tile texture
-// as the ambient and diffuse colour of the pool.
-#include "common/lighting.glsl"
-#include "02_reflection_refraction/params.glsl"
 
-in vec3 worldPosition;
-in vec3 worldNormal;
-in vec2 uv;
+#ifndef SCENE_SHADING_NORMAL
+vec3 shadingNormal(vec3 normal, vec3 worldPosition) {
+    return normal;
+}
+#endif
 
-struct MaterialParams {
-    vec3 ambient;
-    vec3 diffuse;
-    vec3 specular;
-    float shininess;
-};
-uniform MaterialParams material;
-uniform bool textured;
-uniform sampler2D tiles;
-uniform vec3 cameraPosition;
+#ifndef SCENE_SUN_LIGHT
+vec3 sunLightAt(vec3 worldPosition, out vec3 toSun) {
+    toSun = sun.direction;
+    return sun.color;
+}
+#endif
 
-out vec4 fragColor;
+#ifndef SCENE_EXTRA_LIGHT
+vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 sunLight, vec3 toSun) {
+    return vec3(0.0);
+}
+#endif
+
+#ifndef SCENE_ALONG_VIEW
+vec3 alongView(vec3 color, vec3 worldPosition) {
+    return color;
+}
+#endif
 
 void main() {
-    vec3 n = normalize(worldNormal);
+    vec3 n = shadingNormal(normalize(worldNormal), worldPosition);
     vec3 toViewer = normalize(cameraPosition - worldPosition);
-    vec3 albedo = textured ? texture(tiles, uv).rgb : vec3(1.0);
+    vec3 albedo = textured ? texture(tiles, textureCoordinate(uv, worldPosition)).rgb : vec3(1.0);
+    vec3 toSun;
+    vec3 sunLight = sunLightAt(worldPosition, toSun);
     vec3 color = ambientTerm(sun.ambient, material.ambient * albedo)
-               + diffuseTerm(sun.color, material.diffuse * albedo, n, sun.direction);
+               + diffuseTerm(sunLight, material.diffuse * albedo, n, toSun);
 #if !MATTE
     // The deck's highlight is too faint to see: it is drawn with MATTE 1, without this term.
-    color += specularTerm(sun.color, material.specular,
-                          blinnPhongSpecular(n, sun.direction, toViewer, material.shininess * 4.0));
+    color += specularTerm(sunLight, material.specular,
+                          blinnPhongSpecular(n, toSun, toViewer, material.shininess * 4.0));
 #endif
-    fragColor = vec4(color, 1.0);
+    color += extraLight(worldPosition, n, material.diffuse * albedo, sunLight, toSun);
+    fragColor = vec4(alongView(color, worldPosition), 1.0);
 }

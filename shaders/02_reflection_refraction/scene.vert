@@ -1,7 +1,7 @@
 #version 330 core
 // The pool, the deck and the objects, clipped to one side of the water plane: the reflection
 // and the main pass keep the camera's side, the refraction pass the far side.
-#include "common/water.glsl"
+#include "02_reflection_refraction/water.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;

@@ -1,10 +1,10 @@
-// The chapter's own parameters as uniforms: each `--set` name (noise.slice, ...) is a member
-// of this struct. The pool world's (water.*, sun.*) are in common/pool/params.glsl.
+// The noise volume's parameters as uniforms (NoisyWater::declare): each `--set` name
+// (noise.slice, ...) is a member of this struct.
 
 struct NoiseParams {
     float slice;    // which z slice is shown, 0..1 through the volume (the program turns it
                     // into sliceCoordinate, the centre of that slice's texels)
-    float onWater;  // how strongly the turbulence modulates the water's brightness
+    float onWater;  // how strongly the volume's value brightens and darkens the water
     float tiles;    // how often the volume repeats across the pool
 };
 uniform NoiseParams noise;

@@ -1,32 +1,23 @@
 #version 330 core
-// Chapter 02's water surface, with the turbulence slice of the noise volume shown on it:
-// the texture that the wave chapters will turn into waves.
-#include "common/water.glsl"
-#include "common/pool/params.glsl"
-#include "params.glsl"
+// Chapter 02's water with the turbulence of the noise volume on it: the texture that the wave
+// chapters will turn into waves. This chapter's steps first, then chapter 02's water for the
+// rest (02_reflection_refraction/water.frag lists the steps).
+#include "02_reflection_refraction/water_surface.glsl"
+#include "03_noise/noise_volume.glsl"
+#include "03_noise/noise_on_water.glsl"
 
-in vec4 clipPosition;
-in vec3 worldPosition;
-
-uniform sampler2D reflectionTexture;
-uniform sampler2D refractionTexture;
-uniform sampler3D noiseVolume;
-uniform float sliceCoordinate;  // noise.slice as the texture coordinate of that slice's centre
-uniform float poolWidth;
-uniform bool cameraBelow;
-
-out vec4 fragColor;
-
-void main() {
-    vec2 screen = projectedTexCoord(clipPosition);
-    vec3 reflection = texture(reflectionTexture, screen).rgb;
-    vec3 refraction = texture(refractionTexture, screen).rgb;
-    vec3 color = mix(refraction, reflection, water.reflectivity);
-    color = mix(color, water.tint, water.tintStrength * (cameraBelow ? 0.5 : 1.0));
-
-    // The turbulence at this point of the surface: x and z across the pool, the slice as depth.
-    vec2 across = (worldPosition.xz / poolWidth + 0.5) * noise.tiles;
-    float n = texture(noiseVolume, vec3(across, sliceCoordinate)).r;
-    color *= 1.0 + noise.onWater * (n - 0.5) * 2.0;
-    fragColor = vec4(color, 1.0);
+#ifndef WATER_SURFACE_VALUE
+#define WATER_SURFACE_VALUE
+float surfaceValue(vec2 xz) {
+    return texture(noiseVolume, volumeCoordinate(xz)).r;
 }
+#endif
+
+#ifndef WATER_ON_THE_SURFACE
+#define WATER_ON_THE_SURFACE
+vec3 onTheSurface(vec3 color, vec3 n) {
+    return noiseOnWater(color, surfaceValue(worldPosition.xz));
+}
+#endif
+
+#include "02_reflection_refraction/water.frag"

@@ -1,7 +1,6 @@
-// The chapter's own parameters as uniforms: each `--set` name (waves.height) is a member of
-// this struct. The waves themselves (wave1.amplitude, ...) are built into the height volume on
-// the CPU and are not uniforms; the pool's (water.*, sun.*) and the noise's (noise.*) are in
-// common/pool/params.glsl and common/noise/params.glsl.
+// The wave field's parameters as uniforms (SineWaveWater::declare): each `--set` name
+// (waves.height) is a member of this struct. The waves themselves (wave1.amplitude, ...) are
+// built into the height volume on the CPU and are not uniforms.
 
 struct WavesParams {
     float height;  // metres per unit of the volume: the surface is height * (value - mean)

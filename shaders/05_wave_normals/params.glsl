@@ -1,6 +1,5 @@
-// The chapter's own parameters as uniforms: each `--set` name (normals.method, lighting.specular,
-// ...) is a member of one of these structs. The pool's, the noise's and the waves' are in
-// common/pool/params.glsl, common/noise/params.glsl and common/waves/params.glsl.
+// The normals' and the water's lighting parameters as uniforms (LitWaves::declare): each `--set`
+// name (normals.method, lighting.specular, ...) is a member of one of these structs.
 
 struct NormalsParams {
     int method;        // 0 threePoint (the seed's), 1 central, 2 analytic (the waves alone)

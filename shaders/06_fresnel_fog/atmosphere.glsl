@@ -1,12 +1,13 @@
 // What the air and the water between the eye and a point do to its colour: the seed's fog in
 // the air (fog.*), a denser fog or per-channel Beer-Lambert absorption in the water
 // (underwater.*). Included by this chapter's scene, sky and water shaders.
-#include "common/fog.glsl"
+#include "02_reflection_refraction/params.glsl"
+#include "06_fresnel_fog/fog.glsl"
+#include "06_fresnel_fog/params.glsl"
 
 // The models are compiled in: the chapter passes FOG_MODEL and UNDERWATER_MODEL as defines
-// (fog.model, underwater.model), so a driver that runs both sides of a branch on a uniform, as
-// Mesa's llvmpipe does, pays only for the chosen one; the branches below on these constants
-// are folded away by the compiler.
+// (fog.model, underwater.model), so the branches below on these constants are folded away and
+// a pixel pays only for the chosen model.
 #ifndef FOG_MODEL
 #define FOG_MODEL 3
 #endif

@@ -1,6 +1,6 @@
-// The chapter's own parameters as uniforms: each `--set` name (fresnel.model, fog.density, ...)
-// is a member of one of these structs. water.ior is a member of the pool's WaterParams
-// (common/pool/params.glsl); the waves' and normals' are in common/waves/.
+// The optics' parameters as uniforms (OpticalWater::declare): each `--set` name (fresnel.model,
+// fog.density, ...) is a member of one of these structs. water.ior is a member of the pool's
+// WaterParams (02_reflection_refraction/params.glsl).
 
 struct DistortionParams {
     int model;       // 0 projective (the lookups move with the normal), 1 textbook (the floor's)

@@ -1,18 +1,21 @@
 #version 330 core
-// The pool's solids (common/pool/scene_body.glsl) with chapter 06's fog and distortion
-// (common/optics/scene_hooks.glsl), now lit under water by the sun that came through the
-// moving waves: bent by the surface's normal where its light entered, dimmed by (1 - F) at the
-// entry and by the water along the way.
-#include "common/pool/scene_body.glsl"
-#include "common/optics/scene_hooks.glsl"
-#include "common/underwater_light.glsl"
+// The pool's solids with chapter 06's fog and distortion, now lit under water by the sun that
+// came through the moving waves: bent by the surface's normal where its light entered, dimmed
+// by (1 - F) at the entry and by the water along the way. This chapter's step first, then
+// chapter 06's scene.
+#include "02_reflection_refraction/scene_surface.glsl"
+#include "06_fresnel_fog/map_normals.glsl"
+#include "06_fresnel_fog/atmosphere.glsl"
+#include "07_animated_water/underwater_light.glsl"
 #ifndef SUNLIGHT_REFRACTED
-#define SUNLIGHT_REFRACTED 1  // sunlight.refracted, compiled in (main.cpp)
+#define SUNLIGHT_REFRACTED 1  // sunlight.refracted, compiled in
 #endif
 
-// Compiled only into the passes that look at the water's side (WATER_SIDE, from WaterWorld):
-// the others see the air, where the sun comes straight; and only with sunlight.refracted on
-// (off, the sun comes unbent, as in chapter 06).
+// Compiled only into the passes that look at the water's side (WATER_SIDE): the others see the
+// air, where the sun comes straight; and only with sunlight.refracted on (off, the sun comes
+// unbent, as in chapter 06).
+#ifndef SCENE_SUN_LIGHT
+#define SCENE_SUN_LIGHT
 vec3 sunLightAt(vec3 worldPosition, out vec3 toSun) {
     toSun = sun.direction;
 #if WATER_SIDE && SUNLIGHT_REFRACTED
@@ -24,7 +27,7 @@ vec3 sunLightAt(vec3 worldPosition, out vec3 toSun) {
     // normal straight above the point.
     vec3 flatDown = refractedSunDirection(sun.direction, vec3(0.0, 1.0, 0.0), water.ior);
     vec3 entry = surfaceEntryPoint(worldPosition, flatDown, water.height);
-    vec3 n = surfaceNormal(entry.xz);
+    vec3 n = mapNormal(entry.xz);
     vec3 down = refractedSunDirection(sun.direction, n, water.ior);
     if (down == vec3(0.0)) {
         return vec3(0.0);
@@ -37,8 +40,6 @@ vec3 sunLightAt(vec3 worldPosition, out vec3 toSun) {
     return sun.color;
 #endif
 }
+#endif
 
-vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 sunLight,
-                vec3 toSun) {
-    return vec3(0.0);
-}
+#include "06_fresnel_fog/scene.frag"

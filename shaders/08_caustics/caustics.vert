@@ -5,17 +5,13 @@
 // texture that covers the floor. A cell that lands smaller than it was gathers light.
 layout(location = 0) in vec3 inPosition;
 
-#include "common/pool/params.glsl"
-#include "common/noise/params.glsl"
-#include "common/waves/params.glsl"
-#include "common/waves/normals.glsl"
-#include "common/underwater_light.glsl"
-#include "common/caustics.glsl"
-#include "params.glsl"
+#include "02_reflection_refraction/params.glsl"
+#include "04_sine_waves/params.glsl"
+#include "06_fresnel_fog/map_normals.glsl"
+#include "08_caustics/caustics.glsl"
+#include "08_caustics/params.glsl"
 
-uniform float poolWidth;
 uniform float floorY;
-uniform float heightMean;
 uniform vec4 objects[3];  // the floating objects as spheres (centre, radius)
 
 out vec2 surfaceXZ;  // where on the surface this light came in (its cell's own area)
@@ -25,7 +21,7 @@ void main() {
     vec2 xz = inPosition.xz;
     float value = textureLod(heightMap, xz / field.poolWidth + 0.5, 0.0).r;  // at this time
     vec3 surface = vec3(xz.x, water.height + waves.height * (value - heightMean), xz.y);
-    vec3 n = surfaceNormal(xz);
+    vec3 n = mapNormal(xz);
     vec3 down = refractedSunDirection(sun.direction, n, water.ior);
     vec3 landed = projectToPlane(surface, down, floorY);
 

@@ -1,5 +1,5 @@
-// The chapter's own parameters as uniforms: each `--set` name (caustics.model, ...) is a member
-// of this struct. The others are in common/pool/, noise/, waves/, optics/ and light/.
+// The caustics' parameters as uniforms (CausticWater::declare): each `--set` name
+// (caustics.model, ...) is a member of this struct.
 
 struct CausticsParams {
     int model;         // 0 bands (the seed's), 1 photons (refracted-light caustics)

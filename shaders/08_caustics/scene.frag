@@ -6,21 +6,21 @@
 //            sun ray through the point meets the surface, so the bands bend with the waves;
 //   photons: the surface's light projected along the refracted rays onto the floor (the
 //            caustics pass, caustics.vert / caustics.frag), read where this point's light lands.
-#include "common/pool/scene_body.glsl"
-#include "common/optics/scene_hooks.glsl"
-#include "common/light/underwater_sun.glsl"
-#include "common/caustics.glsl"
-#include "params.glsl"
+#include "02_reflection_refraction/scene_surface.glsl"
+#include "06_fresnel_fog/map_normals.glsl"
+#include "08_caustics/caustics.glsl"
+#include "08_caustics/params.glsl"
 #ifndef CAUSTICS_PHOTONS
-#define CAUSTICS_PHOTONS 0
+#define CAUSTICS_PHOTONS 0  // caustics.model: 0 bands, 1 photons (compiled in)
 #endif
 
 uniform sampler2D causticsTexture;  // photons: the light gathered on the floor, 1 = evenly lit
-uniform float poolWidth;
 uniform float floorY;
 
 // Compiled only into the passes that look at the water's side (WATER_SIDE): nothing in the
-// air has caustics. CAUSTICS_PHOTONS chooses the model (compiled in, see main.cpp).
+// air has caustics.
+#ifndef SCENE_EXTRA_LIGHT
+#define SCENE_EXTRA_LIGHT
 vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 light, vec3 toSun) {
 #if WATER_SIDE
     if (worldPosition.y >= water.height || caustics.intensity <= 0.0) {
@@ -47,3 +47,6 @@ vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 light, 
     return vec3(0.0);
 #endif
 }
+#endif
+
+#include "07_animated_water/scene.frag"

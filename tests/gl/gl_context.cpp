@@ -87,7 +87,7 @@ Framebuffer drawHeightMap(const Texture& volume, int width, int height, float sl
     requireGlContext();
     const std::string root = shaderRoot();
     const Program program = Program::fromFiles(root + "/common/fullscreen.vert",
-                                               root + "/common/waves/height_map.frag", root);
+                                               root + "/06_fresnel_fog/height_map.frag", root);
     Framebuffer map(GL_R32F);
     map.resize(width, height);
     map.color().setSampling(GL_LINEAR, GL_REPEAT);

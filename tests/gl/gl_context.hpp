@@ -21,16 +21,16 @@ std::string shaderRoot();
 
 // Evaluates GLSL over a grid of inputs on the GPU. `inputs[k][i]` is the k-th vec4 input of
 // case i (the shader reads it as `in0`, `in1`, ...); `body` computes `vec4 result`. The
-// shader includes `include` (e.g. "common/lighting.glsl") first. Returns one vec4 per case,
-// rendered into a float texture and read back.
-// `declarations` go before main() (e.g. a sampler); `bind` is called with the program in use
-// and the first free texture unit, to bind what they need.
+// shader includes `include` (e.g. "01_ads_lighting/lighting.glsl") first. Returns one vec4 per
+// case, rendered into a float texture and read back. `declarations` go before main() (e.g. a
+// sampler); `bind` is called with the program in use and the first free texture unit, to bind what
+// they need.
 std::vector<glm::vec4> evaluateGlsl(
     const std::string& include, const std::string& body,
     const std::vector<std::vector<glm::vec4>>& inputs, const std::string& declarations = "",
     const std::function<void(const Program&, int firstFreeUnit)>& bind = {});
 
-// Chapters 06-08's height map (shaders/common/waves/height_map.frag) of a 3D height volume of
+// Chapters 06-08's height map (shaders/06_fresnel_fog/height_map.frag) of a 3D height volume of
 // width x height texels at one slice coordinate: GL_R32F, GL_LINEAR, GL_REPEAT, as WaveField
 // draws it. Leaves the default framebuffer bound.
 Framebuffer drawHeightMap(const Texture& volume, int width, int height, float sliceCoordinate);

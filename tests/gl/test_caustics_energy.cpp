@@ -3,12 +3,12 @@
 // area. With a flat surface the floor is evenly lit (1 everywhere the light lands) and the total
 // is the area the pool's opening lands on; with waves the total stays the same while the light
 // gathers: its peak grows.
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/noise_texture.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/06_fresnel_fog/optics.hpp"
 #include "common/core/mesh_data.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/optics.hpp"
-#include "common/core/waves.hpp"
 #include "common/gl/mesh.hpp"
-#include "common/gl/noise_texture.hpp"
 #include "common/gl/shader.hpp"
 #include "gl_context.hpp"
 
@@ -36,7 +36,7 @@ struct Landed {
 Landed landLight(const NoiseTexture& heights, float height) {
     const Framebuffer map = test::drawHeightMap(heights.texture(), 32, 32, 0.3f);
     ShaderLibrary shaders(test::shaderRoot(), test::shaderRoot() + "/08_caustics");
-    const Program& pass = shaders.load("caustics.vert", "caustics.frag");
+    const Program& pass = shaders.load("08_caustics/caustics.vert", "08_caustics/caustics.frag");
     const float poolWidth = 8.0f;
     const int resolution = 128;
     Framebuffer target(GL_RGBA32F);

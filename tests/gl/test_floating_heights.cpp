@@ -1,10 +1,11 @@
-// Chapter 07's floating objects read the water's height on the CPU (common/core/height_windows)
-// from the same texture the GPU draws: the height there, rendered on the driver into a float
-// target, must be the CPU's (tolerance: the filter-weight precision a GPU may use).
-#include "common/core/height_windows.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/waves.hpp"
-#include "common/gl/noise_texture.hpp"
+// Chapter 07's floating objects read the water's height on the CPU
+// (chapters/07_animated_water/height_windows.hpp) from the same texture the GPU draws: the height
+// there, rendered on the driver into a float target, must be the CPU's (tolerance: the
+// filter-weight precision a GPU may use).
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/noise_texture.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/07_animated_water/height_windows.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -51,7 +52,7 @@ TEST_CASE("floating: the CPU's windows see the heights the GPU's texture holds",
                             waveVolumeSliceCoordinate(t, 32), 0.0f);
     }
     const std::vector<glm::vec4> gpu = test::evaluateGlsl(
-        "common/waves.glsl", "result = vec4(texture(heights, in0.xyz).r);", {points},
+        "04_sine_waves/waves.glsl", "result = vec4(texture(heights, in0.xyz).r);", {points},
         "uniform sampler3D heights;\n", [&](const Program& program, int unit) {
             texture.bind(unit);
             program.set("heights", unit);

@@ -1,8 +1,8 @@
 // The noise volume as a 3D texture on the real driver: the texels are the volume's values as
 // half floats, slice for slice; a shader samples them within 2^-12 of the floats; the texture
 // repeats on every axis like the volume; a NoiseTexture rebuilds in place.
-#include "common/core/noise.hpp"
-#include "common/gl/noise_texture.hpp"
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/noise_texture.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -61,8 +61,8 @@ TEST_CASE("the 3D noise texture holds the volume's values as halves and wraps", 
         expected.push_back(volume.at(x, y, z));
     }
     const auto gpu = test::evaluateGlsl(
-        "common/water.glsl", "result = vec4(texture(noiseVolume, in0.xyz).r);", {coordinates},
-        "uniform sampler3D noiseVolume;", [&](const Program& program, int unit) {
+        "02_reflection_refraction/water.glsl", "result = vec4(texture(noiseVolume, in0.xyz).r);",
+        {coordinates}, "uniform sampler3D noiseVolume;", [&](const Program& program, int unit) {
             texture.bind(unit);
             program.set("noiseVolume", unit);
         });
@@ -81,8 +81,8 @@ TEST_CASE("between texels the texture filters linearly", "[gl][noise]") {
     // Halfway between texel centres x = 2 and x = 3 (y, z at centres 5 and 7): the mean.
     const glm::vec4 at(3.0f / 16.0f, 5.5f / 16.0f, 7.5f / 16.0f, 0.0f);
     const auto gpu = test::evaluateGlsl(
-        "common/water.glsl", "result = vec4(texture(noiseVolume, in0.xyz).r);", {{at}},
-        "uniform sampler3D noiseVolume;", [&](const Program& program, int unit) {
+        "02_reflection_refraction/water.glsl", "result = vec4(texture(noiseVolume, in0.xyz).r);",
+        {{at}}, "uniform sampler3D noiseVolume;", [&](const Program& program, int unit) {
             texture.bind(unit);
             program.set("noiseVolume", unit);
         });

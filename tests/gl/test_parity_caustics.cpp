@@ -1,6 +1,6 @@
-// shaders/common/caustics.glsl against common/core/caustics.cpp, on the real driver.
-#include "common/core/caustics.hpp"
-#include "common/core/optics.hpp"
+// shaders/08_caustics/caustics.glsl against chapters/08_caustics/caustics.cpp, on the real driver.
+#include "chapters/06_fresnel_fog/optics.hpp"
+#include "chapters/08_caustics/caustics.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -22,7 +22,7 @@ TEST_CASE("GLSL light bands match C++", "[parity][caustics]") {
         }
     }
     const auto gpu = test::evaluateGlsl(
-        "common/caustics.glsl",
+        "08_caustics/caustics.glsl",
         "result.x = lightBand(in0.x, in0.y);\n"
         "    result.yz = bandLookupPosition(in0.zw, 8.0);\n"
         "    result.w = addCaustics(vec3(0.4, 0.7, 0.9), result.x, 0.6, vec3(0.8, 1.0, 0.9)).z;",
@@ -63,12 +63,12 @@ TEST_CASE("GLSL caustic projection and area ratio match C++", "[parity][caustics
     }
     const std::string ior = std::to_string(kIorWater);
     const auto landed = test::evaluateGlsl(
-        "common/caustics.glsl",
+        "08_caustics/caustics.glsl",
         "result = vec4(causticLandingPoint(in0.xyz, in1.xyz, in2.xyz, " + ior + ", -2.0), 0.0);",
         {point, normal, sun});
     // The per-cell area ratio, from the four landed corners computed in the shader.
     const auto ratio = test::evaluateGlsl(
-        "common/caustics.glsl",
+        "08_caustics/caustics.glsl",
         "vec3 p0 = in0.xyz, p1 = p0 + vec3(0.1, 0.01, 0.0), p2 = p0 + vec3(0.1, -0.02, 0.1),\n"
         "         p3 = p0 + vec3(0.0, 0.015, 0.1);\n"
         "    vec3 n0 = in1.xyz, n1 = normalize(n0 + vec3(0.04, 0.0, 0.0)),\n"

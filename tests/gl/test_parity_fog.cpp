@@ -1,5 +1,5 @@
-// shaders/common/fog.glsl against common/core/fog.cpp, on the real driver.
-#include "common/core/fog.hpp"
+// shaders/06_fresnel_fog/fog.glsl against chapters/06_fresnel_fog/fog.cpp, on the real driver.
+#include "chapters/06_fresnel_fog/fog.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -21,7 +21,7 @@ TEST_CASE("GLSL fog factors match C++", "[parity][fog]") {
             }
         }
     }
-    const auto gpu = test::evaluateGlsl("common/fog.glsl",
+    const auto gpu = test::evaluateGlsl("06_fresnel_fog/fog.glsl",
                                         "result.x = linearFog(in0.x, in0.y, in0.z);\n"
                                         "    result.y = expFog(in0.x, in0.w);\n"
                                         "    result.z = exp2Fog(in0.x, in0.w);\n"
@@ -51,7 +51,7 @@ TEST_CASE("GLSL Beer-Lambert transmittance matches C++", "[parity][fog]") {
         }
     }
     const auto gpu = test::evaluateGlsl(
-        "common/fog.glsl",
+        "06_fresnel_fog/fog.glsl",
         "result = vec4(beerLambertTransmittance(clearWaterAbsorption() * in0.y, in0.x), 0.0);",
         {input});
     float largest = 0.0f;

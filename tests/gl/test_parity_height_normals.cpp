@@ -1,10 +1,11 @@
-// shaders/common/height_normals.glsl against common/core/height_normals.cpp and the CPU
-// sampler common/core/volume_sampler.cpp, on the same height volume on the real driver.
-#include "common/core/height_normals.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/volume_sampler.hpp"
-#include "common/core/waves.hpp"
-#include "common/gl/noise_texture.hpp"
+// shaders/05_wave_normals/height_normals.glsl against chapters/05_wave_normals/height_normals.cpp
+// and the CPU sampler chapters/03_noise/volume_sampler.cpp, on the same height volume on the real
+// driver.
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/noise_texture.hpp"
+#include "chapters/03_noise/volume_sampler.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/05_wave_normals/height_normals.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -43,7 +44,7 @@ const char* kDeclarations = "uniform sampler3D heights;\nuniform HeightVolume fi
 
 std::vector<glm::vec4> evaluate(const Texture& texture, const HeightVolume& field,
                                 const std::string& body, const std::vector<glm::vec4>& points) {
-    return test::evaluateGlsl("common/height_normals.glsl", body, {points}, kDeclarations,
+    return test::evaluateGlsl("05_wave_normals/height_normals.glsl", body, {points}, kDeclarations,
                               [&](const Program& program, int unit) {
                                   texture.bind(unit);
                                   program.set("heights", unit);
@@ -151,10 +152,10 @@ TEST_CASE("GLSL volume height and normals match their C++ twins", "[parity][norm
     }
 }
 
-// The height map of chapters 06-08 (shaders/common/waves/height_map.frag): the volume at one
+// The height map of chapters 06-08 (shaders/06_fresnel_fog/height_map.frag): the volume at one
 // time drawn into a 2D float texture, one texel per volume texel. Sampled bilinearly anywhere,
 // it must give what the volume sampled trilinearly at that time gives, and so the same heights
-// and normals (shaders/common/waves/height_map.glsl).
+// and normals (shaders/06_fresnel_fog/height_map.glsl).
 TEST_CASE("The height map holds the volume at its time: the same heights and normals",
           "[parity][normals]") {
     test::requireGlContext();
@@ -166,13 +167,13 @@ TEST_CASE("The height map holds the volume at its time: the same heights and nor
     const float normalTolerance =
         2.0f * std::sqrt(2.0f) * heightTolerance / volumeWorldStep(field, 1.0f).x;
     const std::string declarations =
-        std::string(kDeclarations) + "#include \"common/waves/height_map.glsl\"\n";
+        std::string(kDeclarations) + "#include \"06_fresnel_fog/height_map.glsl\"\n";
     for (float slice : {0.0f, 0.21f, 0.97f}) {
         field.slice = slice;
         const Framebuffer map = test::drawHeightMap(texture, volume.width, volume.height, slice);
         auto both = [&](const std::string& body) {
-            return test::evaluateGlsl("common/height_normals.glsl", body, {points}, declarations,
-                                      [&](const Program& program, int unit) {
+            return test::evaluateGlsl("05_wave_normals/height_normals.glsl", body, {points},
+                                      declarations, [&](const Program& program, int unit) {
                                           texture.bind(unit);
                                           program.set("heights", unit);
                                           map.color().bind(unit + 1);

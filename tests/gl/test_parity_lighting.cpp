@@ -1,5 +1,6 @@
-// shaders/common/lighting.glsl against common/core/lighting.cpp, on the real driver.
-#include "common/core/lighting.hpp"
+// shaders/01_ads_lighting/lighting.glsl against chapters/01_ads_lighting/lighting.cpp, on the real
+// driver.
+#include "chapters/01_ads_lighting/lighting.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -48,7 +49,7 @@ struct Cases {
 TEST_CASE("GLSL diffuse and specular terms match C++", "[parity][lighting]") {
     const Cases c;
     const auto gpu =
-        test::evaluateGlsl("common/lighting.glsl",
+        test::evaluateGlsl("01_ads_lighting/lighting.glsl",
                            "vec3 n = in0.xyz, l = in1.xyz, v = in2.xyz; float a = in3.x;\n"
                            "    result.x = diffuseTerm(vec3(1.0), vec3(in3.y), n, l).x;\n"
                            "    result.y = phongSpecular(n, l, v, a);\n"
@@ -83,8 +84,9 @@ TEST_CASE("GLSL ambient term matches C++", "[parity][lighting]") {
         global.emplace_back(0.2f, 0.5f, 1.0f, 0.0f);
         ka.emplace_back(m.ambient, 0.0f);
     }
-    const auto gpu = test::evaluateGlsl(
-        "common/lighting.glsl", "result = vec4(ambientTerm(in0.xyz, in1.xyz), 1.0);", {global, ka});
+    const auto gpu =
+        test::evaluateGlsl("01_ads_lighting/lighting.glsl",
+                           "result = vec4(ambientTerm(in0.xyz, in1.xyz), 1.0);", {global, ka});
     for (std::size_t i = 0; i < gpu.size(); ++i) {
         const glm::vec3 cpu = ambientTerm(glm::vec3(global[i]), glm::vec3(ka[i]));
         CHECK(gpu[i].x == Approx(cpu.x).margin(1e-6));

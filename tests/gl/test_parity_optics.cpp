@@ -1,7 +1,7 @@
-// shaders/common/optics.glsl against common/core/optics.cpp, on the real driver.
-// Tolerances: the largest differences measured on llvmpipe are in the comments; the bounds
+// shaders/06_fresnel_fog/optics.glsl against chapters/06_fresnel_fog/optics.cpp, on the real
+// driver. Tolerances: the largest differences measured on llvmpipe are in the comments; the bounds
 // leave room for a GPU's faster (less exact) arithmetic.
-#include "common/core/optics.hpp"
+#include "chapters/06_fresnel_fog/optics.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -38,7 +38,7 @@ struct FresnelCases {
 
 TEST_CASE("GLSL Fresnel terms match C++", "[parity][optics]") {
     const FresnelCases c;
-    const auto gpu = test::evaluateGlsl("common/optics.glsl",
+    const auto gpu = test::evaluateGlsl("06_fresnel_fog/optics.glsl",
                                         "float f0 = fresnelF0(in0.y, in0.z);\n"
                                         "    result.x = schlickFresnel(in0.x, f0);\n"
                                         "    result.y = exactFresnel(in0.x, in0.y, in0.z);\n"
@@ -93,8 +93,8 @@ TEST_CASE("GLSL refraction matches C++ (and so the built-in refract)", "[parity]
         }
     }
     const auto gpu = test::evaluateGlsl(
-        "common/optics.glsl", "result = vec4(refractDirection(in0.xyz, in1.xyz, in1.w), 0.0);",
-        {incident, normal});
+        "06_fresnel_fog/optics.glsl",
+        "result = vec4(refractDirection(in0.xyz, in1.xyz, in1.w), 0.0);", {incident, normal});
     float largest = 0.0f;
     int zero = 0;
     for (std::size_t i = 0; i < gpu.size(); ++i) {

@@ -1,8 +1,8 @@
-// shaders/common/underwater_light.glsl against common/core/underwater_light.cpp, on the real
-// driver.
-#include "common/core/fog.hpp"
-#include "common/core/optics.hpp"
-#include "common/core/underwater_light.hpp"
+// shaders/07_animated_water/underwater_light.glsl against
+// chapters/07_animated_water/underwater_light.cpp, on the real driver.
+#include "chapters/06_fresnel_fog/fog.hpp"
+#include "chapters/06_fresnel_fog/optics.hpp"
+#include "chapters/07_animated_water/underwater_light.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -50,14 +50,14 @@ TEST_CASE("GLSL underwater sunlight matches C++", "[parity][underwater]") {
     const Cases c;
     const std::string ior = std::to_string(kIorWater);
     const auto direction =
-        test::evaluateGlsl("common/underwater_light.glsl",
+        test::evaluateGlsl("07_animated_water/underwater_light.glsl",
                            "vec3 d = refractedSunDirection(in0.xyz, in1.xyz, " + ior +
                                ");\n"
                                "    result = vec4(d, sunTransmittance(in0.xyz, in1.xyz, " +
                                ior + "));",
                            {c.toSun, c.normal});
     const auto light =
-        test::evaluateGlsl("common/underwater_light.glsl",
+        test::evaluateGlsl("07_animated_water/underwater_light.glsl",
                            "vec3 d = refractedSunDirection(in0.xyz, in1.xyz, " + ior +
                                ");\n"
                                "    result = vec4(underwaterSunLight(in0.xyz, in1.xyz, " +
@@ -66,7 +66,7 @@ TEST_CASE("GLSL underwater sunlight matches C++", "[parity][underwater]") {
                                "                  waterPathLength(d, in2.w));",
                            {c.toSun, c.normal, c.point});
     const auto entry =
-        test::evaluateGlsl("common/underwater_light.glsl",
+        test::evaluateGlsl("07_animated_water/underwater_light.glsl",
                            "vec3 d = refractedSunDirection(in0.xyz, in1.xyz, " + ior +
                                ");\n"
                                "    result = vec4(surfaceEntryPoint(in2.xyz, d, 0.25), 0.0);",

@@ -1,5 +1,6 @@
-// shaders/common/water.glsl against common/core/water_math.cpp, on the real driver.
-#include "common/core/water_math.hpp"
+// shaders/02_reflection_refraction/water.glsl against
+// chapters/02_reflection_refraction/water_math.cpp, on the real driver.
+#include "chapters/02_reflection_refraction/water_math.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -23,7 +24,7 @@ TEST_CASE("GLSL projected texture coordinates match C++", "[parity][water]") {
             clip.push_back(viewProj * glm::vec4(p, 1.0f));
         }
     }
-    const auto gpu = test::evaluateGlsl("common/water.glsl",
+    const auto gpu = test::evaluateGlsl("02_reflection_refraction/water.glsl",
                                         "result = vec4(projectedTexCoord(in0), 0.0, 1.0);", {clip});
     for (std::size_t i = 0; i < gpu.size(); ++i) {
         const glm::vec2 cpu = projectedTexCoord(viewProj, world[i]);
@@ -45,8 +46,9 @@ TEST_CASE("GLSL clip distances keep the same side as the C++ planes", "[parity][
             }
         }
     }
-    const auto gpu = test::evaluateGlsl(
-        "common/water.glsl", "result = vec4(clipDistance(in0, in1.xyz));", {planes, points});
+    const auto gpu =
+        test::evaluateGlsl("02_reflection_refraction/water.glsl",
+                           "result = vec4(clipDistance(in0, in1.xyz));", {planes, points});
     for (std::size_t i = 0; i < gpu.size(); ++i) {
         const float cpu = clipDistance(planes[i], glm::vec3(points[i]));
         INFO("plane " << planes[i].y << ", " << planes[i].w << " at y = " << points[i].y);

@@ -1,7 +1,7 @@
-// shaders/common/waves.glsl against common/core/waves.cpp and analyticWaveNormal
-// (common/core/height_normals.cpp), on the real driver.
-#include "common/core/height_normals.hpp"
-#include "common/core/waves.hpp"
+// shaders/04_sine_waves/waves.glsl against chapters/04_sine_waves/waves.cpp and analyticWaveNormal
+// (chapters/05_wave_normals/height_normals.cpp), on the real driver.
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/05_wave_normals/height_normals.hpp"
 #include "gl_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -66,7 +66,7 @@ TEST_CASE("GLSL wave phase, height and sum match C++", "[parity][waves]") {
     float worstSum = 0.0f, worstHeight = 0.0f;
     for (const std::vector<Wave>& waves : waveSets()) {
         const auto gpu =
-            test::evaluateGlsl("common/waves.glsl",
+            test::evaluateGlsl("04_sine_waves/waves.glsl",
                                "vec2 xz = 1.5 * in0.xy; float t = in0.z;\n"
                                "    result.x = waveSum(testWaves, testWaveCount, xz, t);\n"
                                "    result.y = waveHeight(testWaves[0], xz, t);\n"
@@ -92,10 +92,10 @@ TEST_CASE("GLSL wave phase, height and sum match C++", "[parity][waves]") {
     CHECK(worstSum < 5e-5f);
     CHECK(worstHeight < 5e-5f);
     // The sum ignores waves past the count.
-    const auto two =
-        test::evaluateGlsl("common/waves.glsl", "result.x = waveSum(testWaves, 2, in0.xy, in0.z);",
-                           {{{0.3f, -1.0f, 2.0f, 0.0f}}}, kDeclarations,
-                           [&](const Program& program, int) { setWaves(program, seedWaves()); });
+    const auto two = test::evaluateGlsl(
+        "04_sine_waves/waves.glsl", "result.x = waveSum(testWaves, 2, in0.xy, in0.z);",
+        {{{0.3f, -1.0f, 2.0f, 0.0f}}}, kDeclarations,
+        [&](const Program& program, int) { setWaves(program, seedWaves()); });
     const std::vector<Wave> seed = seedWaves();
     const std::vector<Wave> firstTwo(seed.begin(), seed.begin() + 2);
     CHECK(two[0].x == Approx(waveSum(firstTwo, 0.3f, -1.0f, 2.0f)).margin(1e-6));
@@ -107,7 +107,7 @@ TEST_CASE("GLSL analytic wave normal matches C++", "[parity][waves][normals]") {
     float worst = 0.0f;
     for (const std::vector<Wave>& waves : waveSets()) {
         const auto gpu = test::evaluateGlsl(
-            "common/waves.glsl",
+            "04_sine_waves/waves.glsl",
             "result.xyz = analyticWaveNormal(testWaves, testWaveCount, in0.xy, in0.z, 0.4, 1.5);",
             {points}, kDeclarations,
             [&](const Program& program, int) { setWaves(program, waves); });

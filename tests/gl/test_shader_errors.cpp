@@ -41,7 +41,7 @@ TEST_CASE("a compile error names the file and the line", "[gl][shader]") {
             "void main() { c = vec4(helper()); }\n");
     ShaderLibrary library(f.root.string(), (f.root / "99_test").string());
     try {
-        library.load("quad.vert", "bad.frag");
+        library.load("99_test/quad.vert", "99_test/bad.frag");
         FAIL("the broken shader compiled");
     } catch (const ShaderError& error) {
         // The error is on line 2 of the included helper, not of the file that includes it.
@@ -53,7 +53,7 @@ TEST_CASE("hot reload keeps the last good program and reports the error", "[gl][
     test::requireGlContext();
     Folder f;
     ShaderLibrary library(f.root.string(), (f.root / "99_test").string());
-    Program& program = library.load("quad.vert", "good.frag");
+    Program& program = library.load("99_test/quad.vert", "99_test/good.frag");
     const GLuint goodId = program.id();
     REQUIRE(goodId != 0);
     // good.frag has the uniform `v`; the versions below do not, so the uniform tells which

@@ -6,9 +6,9 @@
 // between the surface's normal on the camera's side and the view: from above, air into water
 // (1, IOR); from below (EYE_Y < 0), water into air (IOR, 1), 1 past the critical angle.
 // Exit 0 when every F is within 3/255 (an 8-bit grey is 1/255), 1 when not.
+#include "chapters/06_fresnel_fog/optics.hpp"
 #include "common/core/camera.hpp"
 #include "common/core/image.hpp"
-#include "common/core/optics.hpp"
 
 #include <glm/glm.hpp>
 

@@ -7,11 +7,11 @@
 // volumeThreePointNormal or volumeCentralNormal (METHOD threePoint|central) at that point, with
 // the chapter's step (1 texel) and height scale (waves.height 0.25 x normals.strength 4).
 // Exit 0 when every normal is within 1.5 degrees (8-bit colour is about 0.5 degree), 1 when not.
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/05_wave_normals/height_normals.hpp"
 #include "common/core/camera.hpp"
-#include "common/core/height_normals.hpp"
 #include "common/core/image.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/waves.hpp"
 
 #include <glm/glm.hpp>
 
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     const std::string method = argv[2];
     try {
         const water::Image image = water::readPng(argv[1], 4);
-        // The chapter's defaults (chapters/05_wave_normals/main.cpp, common/scene/*).
+        // The chapter's defaults (chapters/05_wave_normals/lit_waves.cpp and what it builds on).
         const float poolWidth = 8.0f;
         const float time = 2.0f;
         const water::NoiseVolume random = water::randomVolume({256, 256, 256}, 42);

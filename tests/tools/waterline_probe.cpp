@@ -8,12 +8,12 @@
 // where in that column a camera ray first meets the ball and first meets the water before the
 // ball, and requires the ball's top row within 1 pixel and its change from ball to water within
 // 2 there.
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/volume_sampler.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/07_animated_water/floating.hpp"
 #include "common/core/camera.hpp"
-#include "common/core/floating.hpp"
 #include "common/core/image.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/volume_sampler.hpp"
-#include "common/core/waves.hpp"
 
 #include <glm/glm.hpp>
 
@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
     }
     try {
         const water::Image image = water::readPng(argv[1], 4);
-        // The height texture as the chapter makes it (common/scene/wave_texture.cpp), in halves.
+        // The height texture as the chapter makes it (chapters/04_sine_waves/wave_texture.cpp), in
+        // halves.
         const water::NoiseVolume random = water::randomVolume({256, 256, 256}, 42);
         const water::NoiseVolume turbulence = water::turbulenceVolume(random, 32);
         std::vector<water::Wave> waves = water::seedWaves();

@@ -1,9 +1,9 @@
 // The seed's light bands and refracted-light caustics: hand-made cases and an energy test on a
 // CPU grid of surface cells (the oracle for chapter 08's GL pass).
-#include "common/core/caustics.hpp"
+#include "chapters/08_caustics/caustics.hpp"
 
-#include "common/core/optics.hpp"
-#include "common/core/underwater_light.hpp"
+#include "chapters/06_fresnel_fog/optics.hpp"
+#include "chapters/07_animated_water/underwater_light.hpp"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

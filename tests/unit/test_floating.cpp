@@ -1,7 +1,7 @@
 // Floating objects: the follow model against planes worked out by hand, and the buoyancy model
 // against Archimedes (rest draft), the damped oscillator it should be (periods and energy
 // decay), and its fixed time step (the same motion at any frame rate).
-#include "common/core/floating.hpp"
+#include "chapters/07_animated_water/floating.hpp"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

@@ -1,5 +1,5 @@
 // Fog factors and Beer-Lambert absorption at chosen distances, worked out by hand.
-#include "common/core/fog.hpp"
+#include "chapters/06_fresnel_fog/fog.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-// Normals from a height field (common/core/height_normals.hpp): the seed's three-point estimate,
-// central differences and the analytic wave normal, with their error orders measured on a sine
-// wave whose normal is known, and the textbook's flipped z tilt shown failing.
+// Normals from a height field (chapters/05_wave_normals/height_normals.hpp): the seed's three-point
+// estimate, central differences and the analytic wave normal, with their error orders measured on a
+// sine wave whose normal is known, and the textbook's flipped z tilt shown failing.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,9 +10,9 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "common/core/height_normals.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/waves.hpp"
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
+#include "chapters/05_wave_normals/height_normals.hpp"
 
 using namespace water;
 

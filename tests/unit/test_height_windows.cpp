@@ -1,8 +1,8 @@
-// The CPU's windows on the GPU's height volume (common/core/height_windows.hpp): the same values
-// as sampling the whole volume, as half floats, wherever a window covers the sample.
-#include "common/core/height_windows.hpp"
-#include "common/core/noise.hpp"
-#include "common/core/volume_sampler.hpp"
+// The CPU's windows on the GPU's height volume (chapters/07_animated_water/height_windows.hpp): the
+// same values as sampling the whole volume, as half floats, wherever a window covers the sample.
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/volume_sampler.hpp"
+#include "chapters/07_animated_water/height_windows.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -140,9 +140,10 @@ TEST_CASE("height windows: the texels are kept as halves", "[windows]") {
     // 5 x 6 texels of 16 slices, two bytes each (floats would take 3840).
     const HeightWindows one({16, 16, 16}, {TexelRect{3, -2, 5, 6}});
     CHECK(one.bytes() == 5 * 6 * 16 * 2);
-    // Chapter 07's three hulls (common/scene/floating_objects.cpp) in its 256^3 volume over the
-    // 8 m pool: the ball's 6 x 6 columns of 0.1 m reach (0.25, 0.15) m, and it is 0.6 m high,
-    // so it reads within sqrt(0.085 + 0.09) = 0.418 m; the three windows take under 2 MiB.
+    // Chapter 07's three hulls (chapters/07_animated_water/floating_objects.cpp) in its 256^3
+    // volume over the 8 m pool: the ball's 6 x 6 columns of 0.1 m reach (0.25, 0.15) m, and it is
+    // 0.6 m high, so it reads within sqrt(0.085 + 0.09) = 0.418 m; the three windows take under 2
+    // MiB.
     const std::vector<std::pair<glm::vec2, Hull>> hulls = {
         {{-2.5f, 2.4f}, Hull{discHullSamples(0.3f, 6), 0.6f, 500.0f}},
         {{2.4f, -2.6f}, Hull{boxHullSamples({0.4f, 0.3f}, 4), 0.3f, 600.0f}},

@@ -1,5 +1,5 @@
 // ADS terms against values worked out by hand (the arithmetic is in the comments).
-#include "common/core/lighting.hpp"
+#include "chapters/01_ads_lighting/lighting.hpp"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

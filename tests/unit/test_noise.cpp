@@ -1,5 +1,5 @@
-// Tests of the noise volume (common/core/noise.hpp) and its NRRD output
-// (common/core/nrrd.hpp), against values worked out by hand and against the literal
+// Tests of the noise volume (chapters/03_noise/noise.hpp) and its NRRD output
+// (chapters/03_noise/nrrd.hpp), against values worked out by hand and against the literal
 // reference in tests/noise_reference.hpp; and of the streamed form (RandomLattice,
 // TurbulenceSlices, half floats, streamHalfSlices) against the stored one.
 #include <catch2/catch.hpp>
@@ -19,8 +19,8 @@
 #include <thread>
 #include <vector>
 
-#include "common/core/noise.hpp"
-#include "common/core/nrrd.hpp"
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/nrrd.hpp"
 #include "tests/noise_reference.hpp"
 
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // Fresnel, Snell and total internal reflection against values worked out by hand (the
 // arithmetic is in the comments), and the textbook's curve beside the Fresnel equations.
-#include "common/core/optics.hpp"
+#include "chapters/06_fresnel_fog/optics.hpp"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

@@ -1,8 +1,8 @@
 // The sun's light under a flat surface, worked out by hand (the arithmetic is in the comments).
-#include "common/core/underwater_light.hpp"
+#include "chapters/07_animated_water/underwater_light.hpp"
 
-#include "common/core/fog.hpp"
-#include "common/core/optics.hpp"
+#include "chapters/06_fresnel_fog/fog.hpp"
+#include "chapters/06_fresnel_fog/optics.hpp"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

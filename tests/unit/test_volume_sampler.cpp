@@ -1,8 +1,9 @@
-// The CPU twin of GL_LINEAR + GL_REPEAT sampling of a 3D texture (common/core/volume_sampler.hpp)
-// on a hand-made 4 x 3 x 2 volume: values at texel centres, halfway, trilinear, wrapping.
+// The CPU twin of GL_LINEAR + GL_REPEAT sampling of a 3D texture
+// (chapters/03_noise/volume_sampler.hpp) on a hand-made 4 x 3 x 2 volume: values at texel centres,
+// halfway, trilinear, wrapping.
 #include <catch2/catch.hpp>
 
-#include "common/core/volume_sampler.hpp"
+#include "chapters/03_noise/volume_sampler.hpp"
 
 using namespace water;
 

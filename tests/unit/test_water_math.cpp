@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/core/water_math.hpp"
+#include "chapters/02_reflection_refraction/water_math.hpp"
 
 namespace {
 

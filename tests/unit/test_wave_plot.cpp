@@ -1,5 +1,5 @@
-// Chapter 04's superposition plot (common/core/wave_plot.hpp).
-#include "common/core/wave_plot.hpp"
+// Chapter 04's superposition plot (chapters/04_sine_waves/wave_plot.hpp).
+#include "chapters/04_sine_waves/wave_plot.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-// The waves' parameters (common/core/wave_settings.hpp): what chapter 04 and the frozen
+// The waves' parameters (chapters/04_sine_waves/wave_settings.hpp): what chapter 04 and the frozen
 // WaveField declare.
-#include "common/core/wave_settings.hpp"
+#include "chapters/04_sine_waves/wave_settings.hpp"
 
 #include <catch2/catch.hpp>
 

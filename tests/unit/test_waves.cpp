@@ -1,5 +1,5 @@
-// The sine waves of chapter 04 (common/core/waves.hpp): the seed's three waves read exactly,
-// ranges and means computed from the parameters, periods, tiling, and the height volume
+// The sine waves of chapter 04 (chapters/04_sine_waves/waves.hpp): the seed's three waves read
+// exactly, ranges and means computed from the parameters, periods, tiling, and the height volume
 // against its literal reference (tests/waves_reference.hpp).
 #include <catch2/catch.hpp>
 
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "common/core/noise.hpp"
-#include "common/core/waves.hpp"
+#include "chapters/03_noise/noise.hpp"
+#include "chapters/04_sine_waves/waves.hpp"
 #include "tests/waves_reference.hpp"
 
 using namespace water;

@@ -1,0 +1,66 @@
+// Chapter 08's lesson on the GPU, the seed's sections 7 and 8: caustics on what lies under
+// chapter 07's water, in two models (caustics.model),
+//   bands:   lightBand = (1 - |sin(2 pi noise(w p))|)^sharpness, w = 8, sharpness 4, looked up
+//            where the refracted sun ray through the point meets the moving surface;
+//   photons: a grid over the surface sends its light along the refracted rays to the floor;
+//            each cell gathers (its area) / (the area it lands on) into a floor texture,
+// side by side with caustics.compare; and the complete scene, with a dive through the surface.
+#pragma once
+
+#include "chapters/07_animated_water/animated_water.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace water {
+
+// The scene's passes read the photons' floor texture from this unit.
+inline constexpr int kCausticsUnit = kHeightMapUnit + 1;
+
+enum class CausticsModel { Bands, Photons };
+
+class CausticWater : public AnimatedWater {
+  public:
+    // Chapter 07's views, and "dive" (after above and below): down through the surface and
+    // back, a 12 s loop (the same at any --time): above at t = 0, exactly at the water at
+    // t = 3, below at 6, at the water again at 9.
+    static std::vector<CameraView> views();
+
+    // Chapter 07's, then caustics.*.
+    void declare(Params& params) override;
+    void setup(SetupContext& context) override;
+    void update(const Frame& frame) override;
+    // The frame with the model chosen, or with caustics.compare the same frame twice: the bands
+    // on the left, the photons on the right.
+    void render(const Frame& frame, GpuTimer& timer) override;
+    // The comparison's labels.
+    void overlay(const Frame& frame) override;
+
+  protected:
+    // Chapter 07's, then the photon pass when the frame shows the photons.
+    void beforePasses(const Frame& frame, GpuTimer& timer) override;
+    std::string sceneFragment() const override { return "08_caustics/scene.frag"; }
+    // The model is compiled in: CAUSTICS_PHOTONS.
+    ShaderDefines shaderDefines() const override;
+    // The photons' floor texture and where the floor is.
+    void setPassUniforms(const Program& solids) const override;
+
+  private:
+    // The photon pass: the grid's cells, landed on the floor, add up in the floor's texture.
+    void drawPhotons();
+
+    // Values come from declare(); the members only hold them.
+    CausticsModel model_ = CausticsModel::Bands;
+    int grid_ = 0, resolution_ = 0;
+    float frequency_ = 0.0f, sharpness_ = 0.0f, intensity_ = 0.0f;
+    glm::vec3 tint_{0.0f};
+    bool shadows_ = false, compare_ = false;
+
+    CausticsModel drawn_ = CausticsModel::Bands;  // the model of the frame being drawn
+    int gridBuilt_ = -1;
+    const Program* photons_ = nullptr;
+    std::optional<Mesh> photonGrid_;
+    std::optional<Framebuffer> causticsTarget_, compareTarget_;
+};
+
+}  // namespace water

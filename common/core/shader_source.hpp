@@ -3,6 +3,7 @@
 // shaders/common/ are written once, and it keeps every error pointing at the right file.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,14 @@ class ShaderError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The largest shader file the loader reads (each file on its own, included ones too): past
+// it, the file is refused with a message naming it rather than fed to the driver.
+constexpr std::size_t kMaxShaderFileBytes = std::size_t{1} << 20;  // 1 MiB
+
+// Each line of a mapped driver log is cut to this many characters (a long identifier in an
+// error would otherwise fill the terminal and the panel).
+constexpr std::size_t kMaxLogLineChars = 1000;
+
 struct ShaderSource {
     std::string text;                // what the driver compiles
     std::vector<std::string> files;  // files[i] is GLSL source-string number i in #line
@@ -24,11 +33,16 @@ struct ShaderSource {
 // Reads `path` and expands each `#include "name"` line, once per file, with the file `name`
 // next to the including file if there is one, else includeRoot/name.
 // Inserts `#line` directives so that line numbers in driver errors stay those of each file.
-// Throws ShaderError naming the full path of a file that is missing or unreadable.
+// A `#version` line in an included file becomes an empty line (the line numbers stay right),
+// so one chapter's complete shader can be included whole by a later chapter's; the top file
+// keeps its own #version as its first line.
+// Throws ShaderError naming the full path of a file that is missing, unreadable, a folder or
+// not a regular file, larger than kMaxShaderFileBytes, or holds a NUL byte (with its line);
+// for an included file, the message also names the file and line that include it.
 ShaderSource loadShaderSource(const std::string& path, const std::string& includeRoot);
 
 // The same for GLSL held in memory (tests build their shaders this way); `name` stands for
-// the text in error messages.
+// the text in error messages and is files[0].
 ShaderSource shaderSourceFromText(const std::string& name, const std::string& text,
                                   const std::string& includeRoot);
 
@@ -40,7 +54,8 @@ ShaderSource shaderSourceFromText(const std::string& name, const std::string& te
 void addDefines(ShaderSource& source, const std::string& defines);
 
 // Rewrites a driver's compile log so each "0:12(5): error ..." (Mesa), "0(12) : error ..."
-// (NVIDIA) or "ERROR: 0:12: ..." (AMD, Apple) line reads "path:12: error ...".
+// (NVIDIA) or "ERROR: 0:12: ..." (AMD, Apple) line reads "path:12: error ...". Other lines
+// pass through, empty ones are dropped, and each is cut to kMaxLogLineChars.
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& files);
 
 }  // namespace water

@@ -108,3 +108,116 @@ TEST_CASE("defines go after #version and keep the file's line numbers", "[shader
     addDefines(plain, "");
     CHECK(plain.text == "#version 330 core\nvoid main() {}\n");
 }
+
+// Hostile input: each of these crashed (std::regex overflowed the stack) or misled before.
+TEST_CASE("a line of 100 000 spaces is copied, not a crash", "[shader]") {
+    TempShaders t;
+    const std::string spaces(100000, ' ');
+    const std::string main =
+        t.write("01_chapter/x.frag", "#version 330 core\n" + spaces + "\nvoid main() {}\n");
+    const ShaderSource s = loadShaderSource(main, t.root.string());
+    CHECK(s.text == "#version 330 core\n" + spaces + "\nvoid main() {}\n");
+    // The same spaces around an include still make an include line.
+    t.write("common/a.glsl", "// a\n");
+    const std::string spaced =
+        t.write("01_chapter/y.frag",
+                spaces + "#" + spaces + "include" + spaces + "\"common/a.glsl\"" + spaces + "\n");
+    CHECK(loadShaderSource(spaced, t.root.string()).files.size() == 2);
+}
+
+TEST_CASE("a 200 000-character identifier in a driver log is mapped and cut", "[shader]") {
+    const std::vector<std::string> files{"shaders/01/x.frag"};
+    const std::string name(200000, 'a');
+    const std::string mapped =
+        mapShaderLog("0:3(11): error: `" + name + "' undeclared\n0:4(1): error: next\n", files);
+    CHECK(mapped.rfind("shaders/01/x.frag:3: error: `aaaa", 0) == 0);
+    CHECK_THAT(mapped, Catch::Contains("more characters)\nshaders/01/x.frag:4: error: next\n"));
+    CHECK(mapped.size() < 2 * kMaxLogLineChars);
+    // NVIDIA's and AMD's forms, a long line without a location, and an index past any file.
+    CHECK(mapShaderLog("0(3) : error C0000: " + name + "\n", files).size() < 2 * kMaxLogLineChars);
+    CHECK(mapShaderLog("ERROR: 0:3: " + name + "\n", files).size() < 2 * kMaxLogLineChars);
+    CHECK(mapShaderLog(name, files).size() < 2 * kMaxLogLineChars);
+    CHECK(mapShaderLog("99999999999999999999999:3(1): error: x\n", files) ==
+          "<source 99999999999999999999999>:3: error: x\n");
+}
+
+TEST_CASE("a shader file over the size limit is refused, naming the file", "[shader]") {
+    TempShaders t;
+    const std::string big = std::string(kMaxShaderFileBytes, '/') + "\n";
+    const std::string main = t.write("01_chapter/big.frag", big);
+    CHECK_THROWS_WITH(loadShaderSource(main, t.root.string()),
+                      Catch::Contains(main) && Catch::Contains("1 MiB"));
+    // Included, it is named too, with the line that includes it.
+    t.write("common/big.glsl", big);
+    const std::string includer =
+        t.write("01_chapter/x.frag", "#version 330 core\n#include \"common/big.glsl\"\n");
+    CHECK_THROWS_WITH(loadShaderSource(includer, t.root.string()),
+                      Catch::Contains((t.root / "common/big.glsl").string() + ": shader file is") &&
+                          Catch::Contains("included from " + includer + ":2"));
+    // Exactly at the limit is fine.
+    const std::string limit = t.write("01_chapter/limit.frag", big.substr(1));
+    CHECK(loadShaderSource(limit, t.root.string()).text.size() == kMaxShaderFileBytes);
+    CHECK_THROWS_WITH(shaderSourceFromText("mem.frag", big, t.root.string()),
+                      Catch::Contains("mem.frag: shader file is larger"));
+}
+
+TEST_CASE("#include of a folder is an error naming the path", "[shader]") {
+    TempShaders t;
+    const std::string main = t.write("01_chapter/x.frag", "#include \"common\"\n");
+    CHECK_THROWS_WITH(loadShaderSource(main, t.root.string()),
+                      Catch::Contains((t.root / "common").string() + ": cannot read shader file: "
+                                                                     "it is a folder") &&
+                          Catch::Contains("included from " + main + ":1"));
+    CHECK_THROWS_WITH(loadShaderSource(t.root.string(), t.root.string()),
+                      Catch::Contains("it is a folder"));
+}
+
+TEST_CASE("a missing include names its path and the line that includes it", "[shader]") {
+    TempShaders t;
+    const std::string main =
+        t.write("01_chapter/x.frag", "#version 330 core\n\n#include \"missing.glsl\"\n");
+    CHECK_THROWS_WITH(loadShaderSource(main, t.root.string()),
+                      Catch::Contains((t.root / "missing.glsl").string() + ": cannot read") &&
+                          Catch::Contains("included from " + main + ":3"));
+}
+
+TEST_CASE("a NUL byte is refused with its file and line", "[shader]") {
+    CHECK_THROWS_WITH(
+        shaderSourceFromText("x.frag", std::string("#version 330 core\nfloat\0 a;\n", 28), "/"),
+        Catch::Contains("x.frag:2: a NUL byte"));
+}
+
+TEST_CASE("an included complete shader loses its #version, not its line numbers", "[shader]") {
+    TempShaders t;
+    fs::create_directories(t.root / "02_chapter");
+    t.write("01_chapter/water.frag", "  #  version 330 core\r\nfloat water() { return 1.0; }\n");
+    const std::string main =
+        t.write("02_chapter/water.frag",
+                "#version 330 core\n#include \"01_chapter/water.frag\"\nvoid main() {}\n");
+    const ShaderSource s = loadShaderSource(main, t.root.string());
+    CHECK(s.text ==
+          "#version 330 core\n"
+          "#line 1 1\n"
+          "\n"
+          "float water() { return 1.0; }\n"
+          "#line 3 0\n"
+          "void main() {}\n");
+    // One #version, first: the defines still go right after it.
+    ShaderSource defined = s;
+    addDefines(defined, "#define X 1");
+    CHECK(defined.text.rfind("#version 330 core\n#define X 1\n#line 2 0\n#line 1 1\n", 0) == 0);
+    std::size_t versions = 0;
+    for (std::size_t at = s.text.find("version"); at != std::string::npos;
+         at = s.text.find("version", at + 1)) {
+        ++versions;
+    }
+    CHECK(versions == 1);
+    // An error on line 2 of the included file maps to that file and line.
+    REQUIRE(s.files.size() == 2);
+    CHECK(mapShaderLog("1:2(8): error: x\n", s.files) ==
+          (t.root / "01_chapter/water.frag").string() + ":2: error: x\n");
+    // "#versionx" is not a #version line.
+    t.write("01_chapter/v.glsl", "#versionx 1\n");
+    CHECK_THAT(shaderSourceFromText("x", "#include \"01_chapter/v.glsl\"\n", t.root.string()).text,
+               Catch::Contains("\n#versionx 1\n"));
+}

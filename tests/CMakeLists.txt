@@ -23,6 +23,7 @@ add_executable(unit_tests
     unit/test_params.cpp
     unit/test_plot.cpp
     unit/test_procedural.cpp
+    unit/test_shader_fuzz.cpp
     unit/test_shader_source.cpp
     unit/test_slices.cpp
     unit/test_split_view.cpp

@@ -84,3 +84,41 @@ TEST_CASE("hot reload keeps the last good program and reports the error", "[gl][
     CHECK(glGetUniformLocation(program.id(), "v") == -1);
     CHECK(glGetError() == GL_NO_ERROR);
 }
+
+// A hostile file saved while the window runs: the loader used to overflow the stack on it
+// (std::regex), killing the program. Now it is one more error shown in the panel.
+TEST_CASE("hot reload of a hostile shader keeps the last good program", "[gl][shader]") {
+    test::requireGlContext();
+    Folder f;
+    ShaderLibrary library(f.root.string(), (f.root / "99_test").string());
+    Program& program = library.load("quad.vert", "good.frag");
+    const GLuint goodId = program.id();
+    int step = 0;
+    const auto save = [&](const std::string& text) {
+        f.write("99_test/good.frag", text);
+        fs::last_write_time(f.root / "99_test/good.frag",
+                            fs::file_time_type::clock::now() + std::chrono::seconds(++step));
+        library.reloadChanged();
+    };
+
+    // A line of 100 000 spaces, then a 200 000-character identifier the driver quotes in its
+    // error on line 4.
+    save("#version 330 core\nout vec4 c;\n" + std::string(100000, ' ') +
+         "\nvoid main() { c = " + std::string(200000, 'q') + "; }\n");
+    CHECK(program.id() == goodId);
+    CHECK(glGetUniformLocation(program.id(), "v") >= 0);
+    CHECK_THAT(library.lastError(), Catch::Contains("good.frag:4:"));
+    CHECK(library.lastError().size() < 4 * kMaxLogLineChars);
+
+    // A file over the size limit: refused by the loader, named in the error.
+    save("#version 330 core\n" + std::string(kMaxShaderFileBytes, '/') + "\n");
+    CHECK(program.id() == goodId);
+    CHECK_THAT(library.lastError(), Catch::Contains((f.root / "99_test/good.frag").string() +
+                                                    ": shader file is larger"));
+
+    // An include of a folder.
+    save("#version 330 core\n#include \"common\"\nout vec4 c;\nvoid main() { c = vec4(1); }\n");
+    CHECK(program.id() == goodId);
+    CHECK_THAT(library.lastError(), Catch::Contains("it is a folder"));
+    CHECK(glGetError() == GL_NO_ERROR);
+}

@@ -764,3 +764,23 @@ water_shader_fault_test("compile error names file and line" 01_ads_lighting
     01_ads_lighting/object.frag broken "01_ads_lighting/object.frag:3: error")
 water_shader_fault_test("error in an included file names that file" 02_reflection_refraction
     common/water.glsl broken "common/water.glsl:3: error")
+
+# A shader made hostile (it crashed the loader): status 1 and a short message naming the file.
+function(water_shader_hostile_test name mode max_lines expect)
+    add_test(NAME "cli: ${name}"
+        COMMAND ${CMAKE_COMMAND}
+            -DCHAPTER=$<TARGET_FILE:ch01_ads_lighting>
+            -DSHADERS=${WATER_SHADER_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shader_hostile/${mode}
+            -DFILE=01_ads_lighting/object.frag -DMODE=${mode} -DMAX_LINES=${max_lines}
+            "-DEXPECT_OUTPUT=${expect}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/shader_hostile_test.cmake)
+    set_tests_properties("cli: ${name}" PROPERTIES LABELS "cli;gl")
+endfunction()
+# The compile error: "compiling ... failed:", the driver's error cut short, an empty line.
+water_shader_hostile_test("100 000 spaces and a 200 000-character identifier" long_lines 3
+    "shader_hostile/long_lines/01_ads_lighting/object.frag:3: error: [^\n]*more characters\\)")
+water_shader_hostile_test("a shader over the size limit names the file" oversize 1
+    "^ch01_ads_lighting: [^\n]*shader_hostile/oversize/01_ads_lighting/object.frag: shader file is larger than the loader's limit of 1 MiB\n$")
+water_shader_hostile_test("an include of a folder names the folder" folder 1
+    "^ch01_ads_lighting: [^\n]*shader_hostile/folder/common: cannot read shader file: it is a folder, not a file \\(included from [^\n]*/folder/01_ads_lighting/object.frag:2\\)\n$")

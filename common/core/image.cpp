@@ -11,27 +11,155 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace water {
 
+namespace {
+
+// Whether a screenshot may take the place of what is at `path`: nothing, or a regular file.
+// lstat does not follow a symbolic link: renaming over one would replace the link itself, so a
+// link is refused whatever it points to; so is a folder, a FIFO or a device (/dev/null).
+bool replaceable(const std::string& path, std::string& reason) {
+    struct stat info {};
+    if (lstat(path.c_str(), &info) != 0) {
+        if (errno == ENOENT) {
+            return true;
+        }
+        reason = std::strerror(errno);
+        return false;
+    }
+    const mode_t type = info.st_mode & S_IFMT;
+    if (type == S_IFREG) {
+        return true;
+    }
+    reason = type == S_IFLNK    ? "it is a symbolic link, not a regular file"
+             : type == S_IFDIR  ? "it is a folder"
+             : type == S_IFIFO  ? "it is a FIFO (named pipe), not a regular file"
+             : type == S_IFCHR  ? "it is a device, not a regular file"
+             : type == S_IFBLK  ? "it is a device, not a regular file"
+             : type == S_IFSOCK ? "it is a socket, not a regular file"
+                                : "it is not a regular file";
+    return false;
+}
+
+// A file of our own in the target's folder, named "<target>.XXXXXX" with a unique suffix:
+// mkstemp creates it with O_CREAT | O_EXCL, so it never opens a file that is already there,
+// nor goes through a link. It is removed when it goes out of scope unless it was renamed.
+class OwnTempFile {
+  public:
+    explicit OwnTempFile(const std::string& target) : path_(target + ".XXXXXX") {
+        fd_ = mkstemp(path_.data());
+        created_ = fd_ >= 0;
+        if (!created_) {
+            reason_ = std::strerror(errno);
+        }
+    }
+    ~OwnTempFile() {
+        if (fd_ >= 0) {
+            close(fd_);
+        }
+        if (created_ && !renamed_) {
+            unlink(path_.c_str());
+        }
+    }
+    OwnTempFile(const OwnTempFile&) = delete;
+    OwnTempFile& operator=(const OwnTempFile&) = delete;
+
+    bool created() const { return created_; }
+    // Why creating it or the last step failed.
+    const std::string& reason() const { return reason_; }
+
+    bool write(const std::vector<unsigned char>& bytes) {
+        std::size_t done = 0;
+        while (done < bytes.size()) {
+            const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+            if (n < 0 && errno == EINTR) {
+                continue;
+            }
+            if (n <= 0) {
+                return fail();
+            }
+            done += static_cast<std::size_t>(n);
+        }
+        return true;
+    }
+
+    // mkstemp makes the file private (0600); a screenshot gets the mode of any new file here.
+    bool useDefaultMode() {
+        const mode_t mask = umask(0);
+        umask(mask);
+        return fchmod(fd_, 0666 & ~mask) == 0 || fail();
+    }
+
+    // Flushed to the disk and closed, so the rename never shows a half-written file.
+    bool finish() {
+        const bool synced = fsync(fd_) == 0 || fail();
+        const int fd = fd_;
+        fd_ = -1;
+        return (close(fd) == 0 || fail()) && synced;
+    }
+
+    bool renameTo(const std::string& target) {
+        if (std::rename(path_.c_str(), target.c_str()) != 0) {
+            return fail();
+        }
+        renamed_ = true;
+        return true;
+    }
+
+  private:
+    bool fail() {
+        reason_ = std::strerror(errno);
+        return false;
+    }
+
+    std::string path_;
+    int fd_ = -1;
+    bool created_ = false;
+    bool renamed_ = false;
+    std::string reason_;
+};
+
+void appendBytes(void* context, void* data, int size) {
+    auto* bytes = static_cast<std::vector<unsigned char>*>(context);
+    const auto* begin = static_cast<const unsigned char*>(data);
+    bytes->insert(bytes->end(), begin, begin + size);
+}
+
+}  // namespace
+
 void writePng(const std::string& path, const Image& image) {
+    const auto fail = [&](const std::string& reason) {
+        return std::runtime_error("cannot write " + path + ": " + reason);
+    };
     if (image.width <= 0 || image.height <= 0 ||
         image.pixels.size() != static_cast<std::size_t>(image.width) *
                                    static_cast<std::size_t>(image.height) *
                                    static_cast<std::size_t>(image.channels)) {
-        throw std::runtime_error("cannot write " + path + ": the image is empty or malformed");
+        throw fail("the image is empty or malformed");
     }
-    const std::string temp = path + ".tmp";
-    const int ok = stbi_write_png(temp.c_str(), image.width, image.height, image.channels,
-                                  image.pixels.data(), image.width * image.channels);
-    if (ok == 0) {
-        const std::string reason = std::strerror(errno);
-        std::remove(temp.c_str());
-        throw std::runtime_error("cannot write " + path + ": " + reason);
+    std::string reason;
+    if (!replaceable(path, reason)) {
+        throw fail(reason);
     }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        const std::string reason = std::strerror(errno);
-        std::remove(temp.c_str());
-        throw std::runtime_error("cannot write " + path + ": " + reason);
+    std::vector<unsigned char> png;
+    if (stbi_write_png_to_func(appendBytes, &png, image.width, image.height, image.channels,
+                               image.pixels.data(), image.width * image.channels) == 0) {
+        throw fail("the PNG encoder failed");
+    }
+    OwnTempFile temp(path);
+    if (!temp.created() || !temp.write(png) || !temp.useDefaultMode() || !temp.finish()) {
+        throw fail(temp.reason());
+    }
+    // Checked again just before the rename: the path may have changed while the PNG was written.
+    if (!replaceable(path, reason)) {
+        throw fail(reason);
+    }
+    if (!temp.renameTo(path)) {
+        throw fail(temp.reason());
     }
 }
 
@@ -90,26 +218,22 @@ Image readPng(const std::string& path, int channels) {
 
 bool canCreateFile(const std::string& path, std::string& reason) {
     namespace fs = std::filesystem;
-    const fs::path file(path);
-    std::error_code error;
-    if (fs::is_directory(file, error)) {
-        reason = "it is a folder";
+    if (!replaceable(path, reason)) {
         return false;
     }
+    const fs::path file(path);
     const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    std::error_code error;
     if (!fs::is_directory(folder, error)) {
         reason = "folder " + folder.string() + " does not exist";
         return false;
     }
-    // Try it: creating and removing a probe file is the only portable test of write access.
-    const std::string probe = path + ".tmp";
-    std::FILE* f = std::fopen(probe.c_str(), "wb");
-    if (f == nullptr) {
-        reason = std::strerror(errno);
+    // Try it: creating and removing a file of our own is the only portable test of write access.
+    const OwnTempFile probe(path);
+    if (!probe.created()) {
+        reason = probe.reason();
         return false;
     }
-    std::fclose(f);
-    std::remove(probe.c_str());
     return true;
 }
 

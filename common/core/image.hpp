@@ -21,15 +21,18 @@ struct Image {
 // std::invalid_argument otherwise, or for a 1x1 image, which has no next level.
 Image halveImage(const Image& image);
 
-// Writes a PNG through a temporary file beside `path` and a rename, so a failure leaves no
-// file behind. Throws std::runtime_error naming the path and the reason.
+// Writes a PNG through a temporary file of its own beside `path` (a unique name, created
+// exclusively) and a rename, so a failure leaves no file behind and no other file is touched.
+// `path` must be new or a regular file: a symbolic link (whatever it points to), a folder, a
+// FIFO or a device is refused. Throws std::runtime_error naming the path and the reason.
 void writePng(const std::string& path, const Image& image);
 
 // Reads a PNG (converted to `channels` channels). Throws std::runtime_error on failure.
 Image readPng(const std::string& path, int channels = 4);
 
-// Whether a file can be created at `path` (its folder exists and is writable), so a chapter
-// can refuse a bad --screenshot path before it renders. Sets `reason` when not.
+// Whether writePng can write `path` (nothing or a regular file there, its folder exists and is
+// writable), so a chapter can refuse a bad --screenshot path before it opens a window. Sets
+// `reason` when not. It creates and removes a file of its own, touching nothing else.
 bool canCreateFile(const std::string& path, std::string& reason);
 
 // Per-pixel comparison of two images of the same size.

@@ -3,8 +3,16 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <stdexcept>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
 
 using namespace water;
 namespace fs = std::filesystem;
@@ -19,6 +27,44 @@ Image gradient(int w, int h) {
             image.pixels.push_back(128);
             image.pixels.push_back(255);
         }
+    }
+    return image;
+}
+
+// A fresh folder for one test, removed afterwards.
+struct ShotFolder {
+    fs::path root = fs::temp_directory_path() /
+                    ("water_shot_test_" +
+                     std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    ShotFolder() { fs::create_directories(root); }
+    ~ShotFolder() { fs::remove_all(root); }
+    std::string operator/(const std::string& name) const { return (root / name).string(); }
+    void write(const std::string& name, const std::string& text) const {
+        std::ofstream(root / name, std::ios::binary) << text;
+    }
+    std::string read(const std::string& name) const {
+        std::ifstream in(root / name, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+    // The names in the folder: what a test expects, and nothing left behind.
+    std::set<std::string> names() const {
+        std::set<std::string> all;
+        for (const auto& entry : fs::directory_iterator(root)) {
+            all.insert(entry.path().filename().string());
+        }
+        return all;
+    }
+};
+
+// Noise compresses badly: its PNG is larger than the file-size limit set below.
+Image noise(int side) {
+    Image image{side, side, 4, {}};
+    std::uint32_t state = 12345;
+    for (int i = 0; i < side * side * 4; ++i) {
+        state = state * 1664525u + 1013904223u;
+        image.pixels.push_back(static_cast<std::uint8_t>(state >> 24));
     }
     return image;
 }
@@ -45,6 +91,102 @@ TEST_CASE("an unwritable path throws and leaves no file", "[image]") {
     CHECK_FALSE(fs::exists(path));
     CHECK_FALSE(canCreateFile(fs::temp_directory_path().string(), reason));  // a folder
     CHECK(canCreateFile((fs::temp_directory_path() / "ok.png").string(), reason));
+}
+
+TEST_CASE("a screenshot leaves the user's FILE.tmp untouched", "[image]") {
+    ShotFolder f;
+    f.write("keep.png.tmp", "the user's own file");
+    std::string reason;
+    CHECK(canCreateFile(f / "keep.png", reason));
+    writePng(f / "keep.png", gradient(4, 4));
+    CHECK(f.read("keep.png.tmp") == "the user's own file");
+    CHECK(readPng(f / "keep.png").pixels == gradient(4, 4).pixels);
+    CHECK(f.names() == std::set<std::string>{"keep.png", "keep.png.tmp"});
+}
+
+TEST_CASE("a symbolic link is refused, whatever it points to, and left as it was", "[image]") {
+    ShotFolder f;
+    f.write("real.txt", "data");
+    fs::create_symlink(f.root / "real.txt", f.root / "link.png");
+    fs::create_symlink(f.root / "nowhere.png", f.root / "dangling.png");
+    for (const char* name : {"link.png", "dangling.png"}) {
+        std::string reason;
+        CHECK_FALSE(canCreateFile(f / name, reason));
+        CHECK_THAT(reason, Catch::Contains("symbolic link"));
+        CHECK_THROWS_WITH(writePng(f / name, gradient(2, 2)),
+                          Catch::Contains(f / name) && Catch::Contains("symbolic link"));
+        CHECK(fs::is_symlink(f.root / name));
+    }
+    CHECK(fs::read_symlink(f.root / "link.png") == f.root / "real.txt");
+    CHECK(f.read("real.txt") == "data");
+    CHECK(f.names() == std::set<std::string>{"real.txt", "link.png", "dangling.png"});
+}
+
+TEST_CASE("a FIFO is refused and left as it was", "[image]") {
+    ShotFolder f;
+    REQUIRE(mkfifo((f / "pipe.png").c_str(), 0600) == 0);
+    std::string reason;
+    CHECK_FALSE(canCreateFile(f / "pipe.png", reason));
+    CHECK_THAT(reason, Catch::Contains("FIFO"));
+    CHECK_THROWS_WITH(writePng(f / "pipe.png", gradient(2, 2)), Catch::Contains("FIFO"));
+    CHECK(fs::is_fifo(fs::symlink_status(f.root / "pipe.png")));
+    CHECK(f.names() == std::set<std::string>{"pipe.png"});
+}
+
+TEST_CASE("a folder is refused and left as it was", "[image]") {
+    ShotFolder f;
+    fs::create_directory(f.root / "shot.png");
+    std::string reason;
+    CHECK_FALSE(canCreateFile(f / "shot.png", reason));
+    CHECK_THAT(reason, Catch::Contains("folder"));
+    CHECK_THROWS_WITH(writePng(f / "shot.png", gradient(2, 2)), Catch::Contains("folder"));
+    CHECK(fs::is_directory(f.root / "shot.png"));
+    CHECK(fs::is_empty(f.root / "shot.png"));
+    CHECK(f.names() == std::set<std::string>{"shot.png"});
+}
+
+TEST_CASE("an existing regular file is replaced and a new path is created", "[image]") {
+    ShotFolder f;
+    f.write("old.png", "an old screenshot");
+    std::string reason;
+    CHECK(canCreateFile(f / "old.png", reason));
+    CHECK(canCreateFile(f / "new.png", reason));
+    CHECK(f.names() == std::set<std::string>{"old.png"});  // the checks leave nothing
+    writePng(f / "old.png", gradient(4, 2));
+    writePng(f / "new.png", gradient(2, 4));
+    CHECK(readPng(f / "old.png").width == 4);
+    CHECK(readPng(f / "new.png").width == 2);
+    CHECK(f.names() == std::set<std::string>{"old.png", "new.png"});
+    // With the mode of any new file (mkstemp's temporary file is private).
+    const mode_t mask = umask(022);
+    writePng(f / "new.png", gradient(2, 4));
+    umask(mask);
+    CHECK((fs::status(f.root / "new.png").permissions() & fs::perms::all) ==
+          (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+           fs::perms::others_read));
+}
+
+TEST_CASE("a failed write leaves nothing behind and the old file as it was", "[image]") {
+    ShotFolder f;
+    f.write("shot.png", "an old screenshot");
+    // Files may grow to 4 KiB only (this holds for root too): writing the PNG fails midway.
+    rlimit saved{};
+    REQUIRE(getrlimit(RLIMIT_FSIZE, &saved) == 0);
+    const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = saved;
+    small.rlim_cur = 4096;
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &small) == 0);
+    std::string message;
+    try {
+        writePng(f / "shot.png", noise(64));
+    } catch (const std::runtime_error& error) {
+        message = error.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, previous);
+    CHECK_THAT(message, Catch::Contains("cannot write " + f / "shot.png"));
+    CHECK(f.read("shot.png") == "an old screenshot");
+    CHECK(f.names() == std::set<std::string>{"shot.png"});
 }
 
 TEST_CASE("image comparison measures mean, max and share of differing pixels", "[image]") {

@@ -784,3 +784,16 @@ water_shader_hostile_test("a shader over the size limit names the file" oversize
     "^ch01_ads_lighting: [^\n]*shader_hostile/oversize/01_ads_lighting/object.frag: shader file is larger than the loader's limit of 1 MiB\n$")
 water_shader_hostile_test("an include of a folder names the folder" folder 1
     "^ch01_ads_lighting: [^\n]*shader_hostile/folder/common: cannot read shader file: it is a folder, not a file \\(included from [^\n]*/folder/01_ads_lighting/object.frag:2\\)\n$")
+
+# --screenshot onto a symbolic link, a FIFO or /dev/null (a device: the tests run as root in CI,
+# where renaming over it would succeed) is refused before any window opens: status 1, the node
+# left as it was.
+foreach(kind symlink fifo device)
+    add_test(NAME "cli: screenshot onto a ${kind} is refused"
+        COMMAND ${CMAKE_COMMAND}
+            -DCHAPTER=$<TARGET_FILE:ch01_ads_lighting>
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/screenshot_refused/${kind}
+            -DKIND=${kind}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_refused_test.cmake)
+    set_tests_properties("cli: screenshot onto a ${kind} is refused" PROPERTIES LABELS cli)
+endforeach()

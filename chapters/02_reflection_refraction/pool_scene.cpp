@@ -9,7 +9,7 @@
 namespace water {
 namespace {
 
-// RGB8 texels padded to RGBA8: a software renderer fetches 4-byte texels much faster.
+// RGB8 texels padded to RGBA8: four-byte texels are the ones a GPU fetches natively.
 Texture makeTileTexture2D(const Image& image) {
     Image rgba{image.width, image.height, 4, {}};
     rgba.pixels.reserve(image.pixels.size() / 3 * 4);
@@ -92,8 +92,8 @@ PoolScene::PoolScene(const std::array<Image, 6>& skyFaces) : sky_(makeSkyTexture
     torus_.emplace(makeTorus(0.55f, 0.2f, 40, 16));
     cube_.emplace(makeCube(1.0f));
     const float w = layout_.halfWidth;
-    // A flat surface needs no more than one quad (two triangles): a fine grid costs llvmpipe
-    // about 2 ms per frame in triangle set-up alone. Chapters that displace it make their own.
+    // A flat surface needs no more than one quad (two triangles). Chapters that displace it
+    // make their own grid.
     waterSurface_.emplace(makeGrid(2.0f * w, 2.0f * w, 1, 1));
 
     const Material tile{"tile", glm::vec3(0.55f), glm::vec3(0.85f), glm::vec3(0.25f), 40.0f};
@@ -163,8 +163,8 @@ void PoolScene::drawSolids(const Program& solids, const Program& matte,
                            const WorldView& world) const {
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     // The stencil too, though nothing uses it: depth and stencil share each 32-bit word, and
-    // a clear of the depth alone must keep the stencil's bits of every pixel. llvmpipe then
-    // reads, masks and writes the whole buffer: 0.3 U of chapter 08's frame (chapter 01's page).
+    // a clear of the depth alone must keep the stencil's bits of every pixel, which a driver
+    // may do by reading, masking and writing the whole buffer (chapter 01's page).
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);

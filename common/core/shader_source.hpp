@@ -48,9 +48,9 @@ ShaderSource shaderSourceFromText(const std::string& name, const std::string& te
 
 // Puts `defines` ("#define NAME VALUE" lines) right after the source's #version line, with a
 // #line directive after them so that the file's own line numbers stay right. A shader made in
-// variants (one per setting that changes which code runs) is compiled with these: a driver that
-// runs both sides of a branch on a uniform, as Mesa's llvmpipe does, then pays only for the code
-// the setting needs. Nothing changes for empty defines.
+// variants (one per setting that changes which code runs) is compiled with these: the branches
+// on them fold away, and a pixel pays only for the code the setting needs. Nothing changes for
+// empty defines.
 void addDefines(ShaderSource& source, const std::string& defines);
 
 // Rewrites a driver's compile log so each "0:12(5): error ..." (Mesa), "0(12) : error ..."

@@ -112,8 +112,8 @@ Texture makeMipmappedTexture(const Image& image) {
         }
         level = halveImage(level);
     }
-    // Bilinear within the nearest mip level: on llvmpipe, blending two levels (trilinear)
-    // made the tiled scene about 10% slower for a difference hard to see.
+    // Bilinear within the nearest mip level: blending two levels (trilinear) costs a second
+    // set of fetches for a difference hard to see (docs/performance.md).
     texture.setSampling(GL_LINEAR_MIPMAP_NEAREST, GL_REPEAT);
     return texture;
 }

@@ -82,8 +82,8 @@ class Texture {
 Texture makeTexture2D(int width, int height, int channels, const void* pixels, GLenum type);
 
 // An RGBA8 texture with its whole mip chain, each level made on the CPU by halveImage (so
-// `image` must have power-of-two sides and 4 channels). glGenerateMipmap would do the same
-// work, but on llvmpipe it first compiles a shader for it, about 25 ms per texture at start-up.
+// `image` must have power-of-two sides and 4 channels): the same work glGenerateMipmap does,
+// done where its cost is known (docs/performance.md says what it saves at start-up).
 Texture makeMipmappedTexture(const Image& image);
 
 // An offscreen render target: a colour texture plus depth, resized to follow the window.

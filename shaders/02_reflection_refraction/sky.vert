@@ -14,7 +14,7 @@ out vec3 direction;
 // (half size 1, so |xz| <= sqrt(2) on it): a ray at least that steep meets the deck's plane
 // less than deckHalfWidth - max(|x|, |z|) of the eye away, so inside the deck's square, where
 // the deck, or in its opening the walls and the water, lie in front of the sky. The sky drawn
-// there would only be depth-tested away, and a software renderer pays for every such pixel.
+// there would only be depth-tested away, after it was shaded.
 // None (-2) from at or below the deck's plane: the mirrored eye, a camera under water.
 float deckHidesSkyBelow(vec3 eye) {
     float reach = deckHalfWidth - max(abs(eye.x), abs(eye.z));

@@ -3,8 +3,8 @@
 // the turbulence panel samples the 3D texture itself, as the water shader does.
 in vec2 uv;
 
-// Which kind of panel is compiled in (PANEL_VOLUME, a define from the C++): a choice made on a
-// uniform would cost both fetches in every panel on a software renderer.
+// Which kind of panel is compiled in (PANEL_VOLUME, a define from the C++), so that each panel
+// pays for its own fetch only.
 #ifndef PANEL_VOLUME
 #define PANEL_VOLUME 0  // 0: random, block or smooth (a 2D slice); 1: the turbulence volume
 #endif

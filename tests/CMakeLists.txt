@@ -65,6 +65,12 @@ add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp)
 target_link_libraries(run_loop_tests PRIVATE water_app glfw Catch2::Catch2 water_warnings)
 catch_discover_tests(run_loop_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
 
+# Every parameter at the ends of its range, rendered into a float target: no NaN, no infinity
+# (its own executable: each run opens and closes GLFW).
+add_executable(range_end_tests main.cpp gl/test_range_ends.cpp)
+target_link_libraries(range_end_tests PRIVATE lesson08 glfw Catch2::Catch2 water_warnings)
+catch_discover_tests(range_end_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
+
 # Compares a rendered PNG with its reference (used by the golden-image tests).
 add_executable(image_compare tools/image_compare.cpp)
 target_link_libraries(image_compare PRIVATE water_core water_warnings)
@@ -537,7 +543,7 @@ water_cli_test(NAME "03 size not a power of two" CHAPTER 03_noise EXIT 2
 # The zoom is capped at the size: zoom 64 on a 16-texel volume is the picture of zoom 16 (and
 # not of zoom 8, so the comparison can tell the zooms apart).
 water_cli_test(NAME "03 zoom larger than the volume" CHAPTER 03_noise GL EXIT 0
-    ARGS --headless --size 320x180 --set noise.size=16 --set noise.zoom=64
+    ARGS --headless --size 320x180 --set noise.zoom=64 --set noise.size=16
     OTHER_ARGS --headless --size 320x180 --set noise.size=16 --set noise.zoom=16
     CHECK "shot same all other all 0")
 water_cli_test(NAME "03 zoom 8 is not zoom 16" CHAPTER 03_noise GL EXIT 0
@@ -698,6 +704,42 @@ water_cli_test(NAME "07 speed below 0" CHAPTER 07_animated_water EXIT 2
 # "lies in no window" when placed as if noise.tiles were 1).
 water_cli_test(NAME "07 the objects float on tiled noise" CHAPTER 07_animated_water GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --set noise.tiles=2.5)
+
+# The zoom is at most the volume's size, and --list-params shows the zoom that is used (it
+# showed 256 while 16 was used).
+water_cli_test(NAME "03 a zoom above the volume's size is refused" CHAPTER 03_noise EXIT 2
+    OUTPUT "'--set noise.zoom=256'.*noise.zoom: expected a whole number in 1..16"
+    ARGS --set noise.size=16 --set noise.zoom=256)
+water_cli_test(NAME "03 a smaller volume brings the zoom down with it" CHAPTER 03_noise EXIT 0
+    OUTPUT "noise.size +16 .*noise.zoom +16 +1..16"
+    ARGS --set noise.zoom=256 --set noise.size=16 --list-params)
+
+# Any finite --time is the frame of its place in the loop: the time is wrapped before it becomes
+# a float (a time above the float maximum, or time times speed, became inf, then NaN: black
+# water, and chapter 07's floating objects read the heights at a NaN texel and crashed). The
+# wrapped times are fmod(T, 2 pi) in double precision, as the chapter computes them; with the
+# objects resting on the surface (follow) the pictures are the same to the byte.
+water_cli_test(NAME "07 --time 1e300 is the water of 5.5597... s" CHAPTER 07_animated_water GL
+    EXIT 0 ARGS --headless --size 160x90 --time 1e300 --set float.model=follow
+    OTHER_ARGS --headless --size 160x90 --time 5.559758606652565 --set float.model=follow
+    CHECK "shot same all other all 0" "shot fewdark all 2 0")
+water_cli_test(NAME "07 --time 1e38 at speed 4 is the water of 2.4673... s" CHAPTER 07_animated_water
+    GL EXIT 0 ARGS --headless --size 160x90 --time 1e38 --set animation.speed=4 --set float.model=follow
+    OTHER_ARGS --headless --size 160x90 --time 2.467338000684947 --set float.model=follow
+    CHECK "shot same all other all 0")
+water_cli_test(NAME "08 --time 1e39 with buoyancy renders" CHAPTER 08_caustics GL EXIT 0
+    ARGS --headless --size 160x90 --time 1e39 CHECK "shot fewdark all 2 0")
+water_cli_test(NAME "08 --time 1.7e308 at speed 4 renders" CHAPTER 08_caustics GL EXIT 0
+    ARGS --headless --size 160x90 --time 1.7e308 --set animation.speed=4
+    CHECK "shot fewdark all 2 0")
+water_cli_test(NAME "04 --time 1e300 is the water of 5.5597... s" CHAPTER 04_sine_waves GL EXIT 0
+    ARGS --headless --size 160x90 --time 1e300 --set waves.plot=off
+    OTHER_ARGS --headless --size 160x90 --time 5.559758606652565 --set waves.plot=off
+    CHECK "shot same all other all 0" "shot fewdark all 2 0")
+# Chapter 01's light circles once in 360 / 30 = 12 s: 1e300 s is a whole number of turns.
+water_cli_test(NAME "01 --time 1e300 is the light of 0 s" GL EXIT 0
+    ARGS --headless --size 160x90 --time 1e300 OTHER_ARGS --headless --size 160x90 --time 0
+    CHECK "shot same all other all 0")
 
 # Chapter 08: the dive through the surface, at the crossing (the camera exactly at the water's
 # height at t = 3, and a hair above and below): no OpenGL error (a headless run stops at the

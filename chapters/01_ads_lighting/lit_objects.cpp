@@ -32,6 +32,12 @@ int materialIndex(const char* name) {
 
 }  // namespace
 
+std::vector<CameraView> LitObjects::views() {
+    return {{"front", {0.0f, 2.4f, 6.8f}, {0.0f, 0.6f, 0.0f}},
+            {"side", {6.5f, 1.6f, 1.5f}, {0.0f, 0.7f, 0.0f}},
+            {"top", {0.0f, 8.5f, 1.0f}, {0.0f, 0.0f, 0.0f}}};
+}
+
 void LitObjects::declare(Params& params) {
     params.addColor("light.color", &light_.color, {1.0f, 1.0f, 1.0f}, "colour of the point light");
     params.addFloat("light.intensity", &light_.intensity, 1.0f, 0.0f, 3.0f,
@@ -87,8 +93,12 @@ void LitObjects::setup(SetupContext& context) {
 }
 
 void LitObjects::update(const Frame& frame) {
-    // The light circles the scene so the highlights visibly move over the objects.
-    const float angle = glm::radians(light_.angle + light_.speed * static_cast<float>(frame.time));
+    // The light circles the scene so the highlights visibly move over the objects. One turn
+    // takes 360 / |speed| seconds: the time within the turn, found in double precision, is
+    // what any finite --time comes to.
+    const double turn = light_.speed != 0.0f ? 360.0 / std::abs(light_.speed) : 1.0;
+    const auto t = static_cast<float>(std::fmod(frame.time, turn));
+    const float angle = glm::radians(light_.angle + light_.speed * t);
     lightPosition_ = {light_.radius * std::cos(angle), light_.height,
                       light_.radius * std::sin(angle)};
 }

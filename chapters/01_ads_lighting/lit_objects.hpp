@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace water {
 
@@ -22,6 +23,9 @@ enum class SpecularModel { Phong, BlinnPhong };
 
 class LitObjects : public Chapter {
   public:
+    // The camera presets: front (the default), side and top.
+    static std::vector<CameraView> views();
+
     // light.*, shading.*, material.sphere, .torus, .cube.
     void declare(Params& params) override;
     void setup(SetupContext& context) override;

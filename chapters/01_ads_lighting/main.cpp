@@ -19,9 +19,7 @@ class AdsLighting final : public water::LitObjects {
                 "01 ADS lighting",
                 "Ambient + diffuse + specular (Phong) lighting from one point light, with "
                 "material presets.",
-                {{"front", {0.0f, 2.4f, 6.8f}, {0.0f, 0.6f, 0.0f}},
-                 {"side", {6.5f, 1.6f, 1.5f}, {0.0f, 0.7f, 0.0f}},
-                 {"top", {0.0f, 8.5f, 1.0f}, {0.0f, 0.0f, 0.0f}}},
+                views(),
                 {},
                 {{}, "chapter 01 is the first chapter: there is no chapter before it"}};
     }

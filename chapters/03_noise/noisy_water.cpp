@@ -12,14 +12,17 @@ namespace water {
 void NoisyWater::declare(Params& params) {
     PoolWater::declare(params);
     params.setDefault("passes.insets", "off");
-    params
-        .addPowerOfTwo("noise.size", &noise_.size, 256, 16, 256, "W = H = D of the volume (texels)")
-        .uniform = false;
+    Param& size = params.addPowerOfTwo("noise.size", &noise_.size, 256, 16, 256,
+                                       "W = H = D of the volume (texels)");
+    size.uniform = false;
+    // The zoom is at most the volume's size: its range follows the size (and a zoom above a
+    // new, smaller size comes down with it), so --list-params and the panel show the zoom used.
+    size.onChange = [this, &params] { params.setRange("noise.zoom", 1, noise_.size); };
     params.addInt("noise.seed", &noise_.seed, 42, 0, 1000000, "seed of the random stage").uniform =
         false;
     params
         .addPowerOfTwo("noise.zoom", &noise_.zoom, 32, 1, 256,
-                       "s of the block and smooth panels, Z of the turbulence (<= size)")
+                       "s of the block and smooth panels, Z of the turbulence (<= noise.size)")
         .uniform = false;
     params.addFloat("noise.slice", &noise_.slice, 0.0f, 0.0f, 1.0f,
                     "which z slice the panels and the water show (0..1 through the volume)");

@@ -66,7 +66,11 @@ void SineWaveWater::update(const Frame& frame) {
     if (buildOutdated()) {
         build();
     }
-    time_ = settings_.animate ? static_cast<float>(clock_.at(frame.time, animationSpeed()))
+    // Wrapped into the loop in double precision before it becomes a float: any finite --time
+    // gives the water of that time.
+    clockTime_ = settings_.animate ? clock_.at(frame.time, animationSpeed()) : slice() * kTwoPi;
+    time_ = settings_.animate ? static_cast<float>(loopClock_.atPeriodic(
+                                    frame.time, animationSpeed(), kWavePeriodSeconds))
                               : slice() * kTwoPi;
     if (settings_.grid != gridBuilt_) {
         gridMesh_.emplace(makeGrid(poolWidth(), poolWidth(), settings_.grid, settings_.grid));

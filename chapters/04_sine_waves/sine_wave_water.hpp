@@ -75,7 +75,12 @@ class SineWaveWater : public NoisyWater {
     const Texture& heightTexture() const { return texture_->texture(); }
     const WaveTextureStats& heightStats() const { return stats_; }
     NoiseSize heightSize() const { return heightSize_; }
-    float time() const { return time_; }  // the waves' time, seconds
+    // The waves' time, seconds, within their loop [0, 2 pi): what the shaders and the volume's
+    // slice coordinate read.
+    float time() const { return time_; }
+    // The clock at animationSpeed(), not wrapped: what a simulation that runs on across the
+    // loop reads (chapter 07's buoyancy). Infinite when the clock times the speed overflows.
+    double clockTime() const { return clockTime_; }
     // The volume's texture coordinate of the current time (t / 2 pi, at a slice's centre).
     float timeCoordinate() const;
     // The texture coordinate of pool (x, z) at time t, as the shaders compute it.
@@ -107,7 +112,10 @@ class SineWaveWater : public NoisyWater {
     NoiseSize heightSize_{1, 1, 1};
     WaveTextureStats stats_;
     float time_ = 0.0f;
-    ScaledClock clock_;  // the clock at animationSpeed(): a change of speed does not jump
+    double clockTime_ = 0.0;
+    // The clock at animationSpeed(), wrapped into the loop and not: a change of speed does not
+    // jump.
+    ScaledClock loopClock_, clock_;
     int gridBuilt_ = -1;
     std::optional<Mesh> gridMesh_;
 };

@@ -121,6 +121,10 @@ void checkWaveVolumeParams(const WaveVolumeParams& params);
 
 // The centre of texel i of n across the pool, metres: ((i + 0.5)/n - 0.5)*L.
 float texelCentreToPool(int i, int n, float poolWidth);
+// The waves' loop: every phi a whole number (snapTimeFrequency), so the water at time t is the
+// water at t + 2 pi.
+inline constexpr double kWavePeriodSeconds = 6.283185307179586;
+
 // Time of slice k of D: k/D * 2 pi. Its texture coordinate is (k + 0.5)/D: the inverse is
 // waveVolumeSliceCoordinate(t, D) = t/(2 pi) + 0.5/D, wrapped into [0, 1).
 float sliceTime(int k, int depth);

@@ -28,6 +28,10 @@ float schlickFresnel(float cosTheta, float f0) {
 }
 
 float exactFresnel(float cosThetaI, float n1, float n2) {
+    if (n1 == n2) {
+        return 0.0f;  // no change of index, no surface: nothing is reflected (and at grazing
+                      // incidence the equations below would divide 0 by 0)
+    }
     const float cosI = clampCosine(cosThetaI);
     const float ratio = n1 / n2;
     const float sinT2 = ratio * ratio * (1.0f - cosI * cosI);

@@ -35,7 +35,7 @@ float schlickFresnel(float cosTheta, float f0);
 //   Rs = ((n1 cos i - n2 cos t) / (n1 cos i + n2 cos t))^2 and
 //   Rp = ((n1 cos t - n2 cos i) / (n1 cos t + n2 cos i))^2,
 // with sin t = (n1 / n2) sin i (Snell). Under total internal reflection (sin t > 1, only
-// possible when n1 > n2) F = 1.
+// possible when n1 > n2) F = 1. Where n1 = n2 there is no surface, and F = 0 at every angle.
 float exactFresnel(float cosThetaI, float n1, float n2);
 
 // Schlick that also holds from the dense side. The exact reflectance is the same for a ray

@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace water {
 
@@ -72,13 +73,18 @@ void AnimatedWater::update(const Frame& frame) {
 }
 
 float AnimatedWater::surfaceHeight(float x, float z, double t) const {
-    const float value = windows_.sample(textureCoordinate(x, z, static_cast<float>(t)));
+    // The water repeats every 2 pi s: wrapped in double precision before it becomes a float.
+    const double inLoop = std::fmod(t, kWavePeriodSeconds);
+    const float value = windows_.sample(textureCoordinate(
+        x, z, static_cast<float>(inLoop < 0.0 ? inLoop + kWavePeriodSeconds : inLoop)));
     return waterHeight() + (displaced() ? heightScale() * (value - heightStats().mean) : 0.0f);
 }
 
 // Each frame: the pose from the water the GPU draws, at the animation's time.
 void AnimatedWater::moveObjects() {
-    const double t = time();
+    // The buoyancy runs on across the waves' loop: the clock, not wrapped (where that
+    // overflows, the time in the loop, at which the bodies start at rest).
+    const double t = std::isfinite(clockTime()) ? clockTime() : time();
     const MovingHeightField moving = [this](float x, float z, double at) {
         return surfaceHeight(x, z, at);
     };

@@ -1,5 +1,7 @@
 #include "common/core/frame_clock.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace water {
@@ -69,6 +71,36 @@ double ScaledClock::at(double clock, double speed) {
         speed_ = speed;
     }
     return base_ + (clock - from_) * speed_;
+}
+
+namespace {
+
+// x modulo period, in [0, period).
+double wrapped(double x, double period) {
+    const double r = std::fmod(x, period);
+    return r < 0.0 ? r + period : r;
+}
+
+// elapsed * speed modulo period, without forming elapsed * speed.
+double scaledPhase(double elapsed, double speed, double period) {
+    if (speed == 0.0) {
+        return 0.0;
+    }
+    return wrapped(wrapped(elapsed, period / std::abs(speed)) * speed, period);
+}
+
+}  // namespace
+
+double ScaledClock::atPeriodic(double clock, double speed, double period) {
+    if (!started_) {
+        started_ = true;
+        speed_ = speed;
+    } else if (speed != speed_) {
+        base_ = wrapped(base_ + scaledPhase(clock - from_, speed_, period), period);
+        from_ = clock;
+        speed_ = speed;
+    }
+    return wrapped(base_ + scaledPhase(clock - from_, speed_, period), period);
 }
 
 }  // namespace water

@@ -60,6 +60,12 @@ class FrameClock {
 class ScaledClock {
   public:
     double at(double clock, double speed);
+    // The same, wrapped into [0, period), for what repeats with that period (the waves loop
+    // every 2 pi s): computed from the clock modulo period / speed, so that no clock and no
+    // speed, however large, overflows or loses the phase to rounding on the way. At the same
+    // clock times and speeds it is at(clock, speed) modulo period. (A clock is read with one of
+    // the two, always the same.)
+    double atPeriodic(double clock, double speed, double period);
 
   private:
     bool started_ = false;

@@ -276,6 +276,24 @@ void Params::setDefault(const std::string& name, const std::string& text) {
     }
 }
 
+void Params::setRange(const std::string& name, double min, double max) {
+    const auto it = std::find_if(params_.begin(), params_.end(),
+                                 [&](const Param& p) { return p.name == name; });
+    if (it == params_.end() || (it->type != ParamType::Float && it->type != ParamType::Int)) {
+        throw ParamError("cannot set the range of '" + name + "': no such number parameter");
+    }
+    it->min = min;
+    it->max = max;
+    if (it->type == ParamType::Float) {
+        float& v = *std::get<float*>(it->target);
+        v = std::clamp(v, static_cast<float>(min), static_cast<float>(max));
+    } else {
+        int& v = *std::get<int*>(it->target);
+        v = std::clamp(v, static_cast<int>(min), static_cast<int>(max));
+    }
+    touch();
+}
+
 void Params::restore(const std::string& name, const ParamValue& value) {
     const Param* p = find(name);
     // The member's type is the value's when the alternatives line up: float*, int*, ...; a
@@ -296,6 +314,9 @@ void Params::restore(const std::string& name, const ParamValue& value) {
                 }
             },
             p->target);
+    }
+    if (p->onChange) {
+        p->onChange();  // as set() does: what depends on the value follows it back
     }
     touch();
 }

@@ -93,8 +93,13 @@ class Params {
     // Gives a parameter declared elsewhere (a shared part's) a new default, as text like set():
     // the value and the default shown by --list-params. Throws ParamError like set().
     void setDefault(const std::string& name, const std::string& text);
+    // Narrows or widens a number parameter's range (one that depends on another parameter:
+    // chapter 03's zoom is at most the volume's size). A value outside it is taken to its end.
+    // Throws ParamError for an unknown name or a parameter that is not a number.
+    void setRange(const std::string& name, double min, double max);
     // Puts back a value taken with Param::value(), bit for bit (text would not: "%.7g" does
-    // not give every float back). Throws ParamError for an unknown name or another type.
+    // not give every float back), and runs the parameter's onChange as set() does. Throws
+    // ParamError for an unknown name or another type.
     void restore(const std::string& name, const ParamValue& value);
     // Marks a change made from outside set() (the UI panel writes the members directly).
     void touch() { ++revision_; }

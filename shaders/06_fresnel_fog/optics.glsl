@@ -17,8 +17,11 @@ float schlickFresnel(float cosTheta, float f0) {
     return f0 + (1.0 - f0) * m2 * m2 * m;
 }
 
-// The unpolarised Fresnel equations; 1 under total internal reflection.
+// The unpolarised Fresnel equations; 1 under total internal reflection, 0 where n1 = n2.
 float exactFresnel(float cosThetaI, float n1, float n2) {
+    if (n1 == n2) {
+        return 0.0;
+    }
     float cosI = clamp(cosThetaI, 0.0, 1.0);
     float ratio = n1 / n2;
     float sinT2 = ratio * ratio * (1.0 - cosI * cosI);

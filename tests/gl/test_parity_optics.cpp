@@ -20,7 +20,10 @@ namespace {
 struct FresnelCases {
     std::vector<glm::vec4> input;  // (cosTheta, n1, n2, 0)
     FresnelCases() {
-        const glm::vec2 media[] = {{kIorAir, kIorWater}, {kIorWater, kIorAir}, {1.0f, 1.5f}};
+        // The last: no change of index (water.ior = 1), where the equations would divide 0 by 0
+        // at grazing incidence.
+        const glm::vec2 media[] = {
+            {kIorAir, kIorWater}, {kIorWater, kIorAir}, {1.0f, 1.5f}, {1.0f, 1.0f}};
         for (const glm::vec2 n : media) {
             for (int i = 0; i <= 240; ++i) {
                 input.emplace_back(-0.1f + 0.005f * static_cast<float>(i), n.x, n.y, 0.0f);

@@ -3,6 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 using namespace water;
 using Approx = Catch::Detail::Approx;
 
@@ -89,4 +93,31 @@ TEST_CASE("scaled clock: clock times speed, and a change of speed does not jump"
     CHECK(clock.at(11.5, 1.0) == Approx(11.0));
     // The clock may go back (a fixed --time after a stepped run): the same line backwards.
     CHECK(clock.at(10.5, 1.0) == Approx(10.0));
+}
+
+TEST_CASE("a periodic clock is the scaled clock within its period, for any finite clock",
+          "[frame_clock]") {
+    const double period = 6.283185307179586;  // the waves' loop
+    ScaledClock plain;
+    ScaledClock periodic;
+    // The same line as at(), wrapped: speed 2, slowed to 0.5 at clock 4, stopped at 7.
+    for (const auto& [clock, speed] : std::vector<std::pair<double, double>>{
+             {3.0, 2.0}, {4.0, 2.0}, {4.0, 0.5}, {6.0, 0.5}, {7.0, 0.0}, {9.0, 0.0}, {11.5, 1.0}}) {
+        const double expected = std::fmod(plain.at(clock, speed), period);
+        CHECK(periodic.atPeriodic(clock, speed, period) == Approx(expected).margin(1e-12));
+    }
+    // A clock or a speed whose product overflows, or a clock so large that seconds have no
+    // fraction left: still a finite time within the period, the clock modulo period / speed.
+    for (const auto& [clock, speed] : std::vector<std::pair<double, double>>{
+             {1e300, 1.0}, {1.7e308, 4.0}, {1e38, 4.0}, {1e39, 1.0}}) {
+        ScaledClock fresh;
+        const double t = fresh.atPeriodic(clock, speed, period);
+        CHECK(std::isfinite(t));
+        CHECK(t >= 0.0);
+        CHECK(t < period);
+        CHECK(t == Approx(std::fmod(std::fmod(clock, period / speed) * speed, period)));
+    }
+    // What the chapters' tests compare with (the value as printed for --time).
+    ScaledClock fresh;
+    CHECK(fresh.atPeriodic(1e300, 1.0, period) == 5.559758606652565);
 }

@@ -69,6 +69,18 @@ TEST_CASE("exact Fresnel: F0 at normal incidence, 1 at grazing, and at 45 degree
     }
 }
 
+TEST_CASE("exact Fresnel with no change of index reflects nothing, grazing included", "[optics]") {
+    // water.ior = 1 (its range's lower end): no surface. The equations are 0/0 at grazing
+    // incidence there; the answer is 0 at every angle, from above and below.
+    for (float cosTheta : {0.0f, 1e-7f, 0.01f, 0.5f, 1.0f}) {
+        CHECK(exactFresnel(cosTheta, 1.0f, 1.0f) == 0.0f);
+        CHECK(std::isfinite(exactFresnel(cosTheta, 1.0f, 1.0f)));
+    }
+    // Either side of it the result is finite and near 0 away from grazing.
+    CHECK(exactFresnel(0.0f, 1.0f, 1.0001f) == Approx(1.0f));
+    CHECK(exactFresnel(0.5f, 1.0f, 1.0001f) < 1e-6f);
+}
+
 TEST_CASE("critical angle and Snell's window of water", "[optics]") {
     // asin(1 / 1.333) = asin(0.7501875) = 48.6066 degrees (48.59 is the value for n = 4/3).
     CHECK(criticalAngleDegrees(kIorWater, kIorAir) == Approx(48.6066f).epsilon(1e-5));

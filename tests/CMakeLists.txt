@@ -233,6 +233,11 @@ endforeach()
 foreach(view above below up)
     water_golden_test(06_fresnel_fog ${view})
 endforeach()
+# Paths that a parity test covers but no picture did: the exp fog in the air and the fog model
+# under water, and the central-difference normals read from the height map.
+water_golden_test(06_fresnel_fog below VARIANT fogs SET fog.model=exp underwater.model=fog)
+water_golden_test(06_fresnel_fog above VARIANT fogs SET fog.model=exp underwater.model=fog)
+water_golden_test(06_fresnel_fog above VARIANT central SET normals.method=central)
 foreach(view above below)
     water_golden_test(06_fresnel_fog ${view} AS 05_wave_normals
         SET fresnel.model=constant distortion.strength=0 fog.model=off underwater.model=off

@@ -44,6 +44,7 @@ target_link_libraries(water_core PUBLIC glm::glm Threads::Threads PRIVATE PkgCon
 target_compile_definitions(water_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 
 add_library(water_gl STATIC
+    gl/frame.cpp
     gl/gl_objects.cpp
     gl/gpu_timer.cpp
     gl/mesh.cpp
@@ -53,9 +54,17 @@ target_link_libraries(water_gl PUBLIC water_core glad OpenGL::GL PRIVATE water_w
 
 add_library(water_app STATIC
     app/app.cpp
+    app/benchmark_report.cpp
     app/calibration.cpp
+    app/camera_input.cpp
+    app/compare_mode.cpp
+    app/gl_diagnostics.cpp
+    app/readback.cpp
+    app/run_plan.cpp
+    app/session.cpp
     app/ui.cpp
-    app/window.cpp)
+    app/window.cpp
+    app/window_keys.cpp)
 # ImGui is public: chapters draw their own widgets and overlay labels with it.
 target_link_libraries(water_app PUBLIC water_gl PkgConfig::IMGUI PRIVATE glfw water_warnings)
 # ImGui's headers are third-party: keep their warnings out of ours.

@@ -12,11 +12,10 @@
 #include "common/core/cli.hpp"
 #include "common/core/lesson_off.hpp"
 #include "common/core/params.hpp"
+#include "common/gl/frame.hpp"  // Frame, drawSideBySide and GpuTimer, for the chapters
 #include "common/gl/gl_objects.hpp"
 #include "common/gl/gpu_timer.hpp"
 #include "common/gl/shader.hpp"
-
-#include <glm/mat4x4.hpp>
 
 #include <functional>
 #include <memory>
@@ -43,31 +42,6 @@ struct SetupContext {
     ShaderLibrary& shaders;
     const Options& options;  // the parsed command line, including the chapter's own flags
 };
-
-// What a frame is: its clock, its camera and the surface it draws to.
-struct Frame {
-    double time = 0.0;       // seconds; fixed by --time, else advancing
-    double deltaTime = 0.0;  // seconds since the previous frame
-    long index = 0;          // 0 for the first frame
-    int width = 1;           // the target's size in pixels (framebuffer pixels, HiDPI aware)
-    int height = 1;
-    GLuint target = 0;  // the framebuffer to draw the final image into (0 = the window)
-    const Camera* camera = nullptr;
-    glm::mat4 view{1.0f};
-    glm::mat4 projection{1.0f};
-
-    float aspect() const { return static_cast<float>(width) / static_cast<float>(height); }
-    // Binds the frame's target and sets the viewport to it (after offscreen passes).
-    void bindTarget() const;
-};
-
-// The same frame drawn twice, side by side: `drawLeft` into `leftTarget` (resized to the frame),
-// `drawRight` into the frame's target, then the left half of the first copied over the second.
-// Leaves the frame's target bound. (Compare mode's split, common/core/split_view.hpp, is the
-// run loop's own; this is for a chapter's comparison of two of its models.)
-void drawSideBySide(const Frame& frame, Framebuffer& leftTarget,
-                    const std::function<void(const Frame&)>& drawLeft,
-                    const std::function<void(const Frame&)>& drawRight);
 
 class Chapter {
   public:

@@ -1,0 +1,234 @@
+#include "common/app/session.hpp"
+
+#include "common/app/benchmark_report.hpp"
+#include "common/app/readback.hpp"
+#include "common/core/image.hpp"
+#include "common/gl/gl.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <utility>
+
+namespace water {
+
+Session::Session(std::string program, Chapter& chapter, const ChapterInfo& info, Params& params,
+                 const CompareSwitch& compare, const RunPlan& plan, Window& window,
+                 GlDiagnostics& diagnostics)
+    : program_(std::move(program)),
+      chapter_(chapter),
+      info_(info),
+      params_(params),
+      compare_(compare),
+      plan_(plan),
+      options_(plan.options),
+      window_(window),
+      diagnostics_(diagnostics),
+      shaders_(plan.shaderRoot, plan.chapterShaders),
+      ui_(window.handle()),
+      clock_(FrameClock::fromOptions(options_.fixedTime, plan.headless || plan.benchmark)),
+      splitRender_(chapter, info, params, compare) {}
+
+int Session::run() {
+    setUp();
+    for (long index = 0; plan_.frameLimit < 0 || index < plan_.frameLimit; ++index) {
+        const auto cpuStart = std::chrono::steady_clock::now();
+        Frame frame;
+        frame.index = index;
+        glfwPollEvents();
+        if (!plan_.headless && window_.shouldClose()) {
+            break;
+        }
+        if (!chooseTarget(frame)) {  // a minimised window: nothing to draw
+            glfwWaitEventsTimeout(0.1);
+            --index;
+            continue;
+        }
+        advanceClock(frame);
+        handleInput();
+        placeCamera(frame);
+        const bool split = compare_.active();  // read once: the panel may change it
+        render(frame, split);
+        drawUi(frame, split);
+        if (!checkErrors(index)) {
+            return 1;
+        }
+        finishFrame(frame, cpuStart);
+    }
+    report();
+    return 0;
+}
+
+// GL debug output, the input callbacks, the chapter's own resources, the headless target.
+void Session::setUp() {
+    enableDebugOutput(diagnostics_);
+    cameraInput_.attach(window_.handle());
+
+    SetupContext context{shaders_, options_};
+    chapter_.setup(context);
+
+    // Headless frames go into an offscreen framebuffer of --size; windowed ones to the window.
+    if (plan_.headless) {
+        offscreen_.emplace(GL_RGBA8);
+        offscreen_->resize(options_.width, options_.height);
+    }
+    camera_.setView(plan_.startView);
+    if (plan_.benchmark) {
+        int width = options_.width;
+        int height = options_.height;
+        if (!plan_.headless) {
+            window_.framebufferSize(width, height);
+        }
+        calibration_.emplace(shaders_, std::max(width, 1), std::max(height, 1));
+    }
+    showUi_ = !plan_.headless || options_.ui;
+    startClock_ = glfwGetTime();
+}
+
+// The surface this frame draws into and its size. False for a minimised window.
+bool Session::chooseTarget(Frame& frame) const {
+    if (plan_.headless) {
+        frame.width = options_.width;
+        frame.height = options_.height;
+        frame.target = offscreen_->id();
+        return true;
+    }
+    window_.framebufferSize(frame.width, frame.height);
+    return frame.width > 0 && frame.height > 0;
+}
+
+void Session::advanceClock(Frame& frame) {
+    const FrameTimes times = clock_.tick(glfwGetTime() - startClock_);
+    frame.time = times.time;
+    frame.deltaTime = times.delta;
+    wallDelta_ = times.wallDelta;
+}
+
+// Window keys, the camera's mouse and keys, and hot reload of changed shaders.
+void Session::handleInput() {
+    if (plan_.headless) {
+        return;
+    }
+    const bool uiKeyboard = showUi_ && ui_.wantsKeyboard();
+    keys_.handle(window_.handle(), uiKeyboard, showUi_, camera_, clock_);
+    cameraInput_.drive(window_.handle(), camera_, wallDelta_, showUi_ && ui_.wantsMouse(),
+                       uiKeyboard);
+    if (glfwGetTime() - lastReloadCheck_ > 0.5) {
+        shaders_.reloadChanged();
+        lastReloadCheck_ = glfwGetTime();
+    }
+}
+
+void Session::placeCamera(Frame& frame) {
+    if (plan_.startView.path) {  // a view that moves with the clock
+        camera_.setView(plan_.startView.path(frame.time));
+    }
+    frame.camera = &camera_;
+    frame.view = camera_.viewMatrix();
+    frame.projection = camera_.projectionMatrix(frame.aspect());
+}
+
+// The chapter's update and render; in compare mode its lesson-off render first and the split.
+void Session::render(const Frame& frame, bool split) {
+    // Benchmarks finish every pass in odd frames (the cost of each pass) and none in even ones
+    // (the cost of the whole frame, with the passes overlapping as usual).
+    timer_.setFinishEachPass(plan_.benchmark && frame.index % 2 == 1);
+    timer_.collect(false);
+    if (split) {
+        splitRender_.renderLessonOff(frame, timer_);
+    }
+    chapter_.update(frame);
+    frame.bindTarget();
+    chapter_.render(frame, timer_);
+    if (split) {
+        splitRender_.composeSplit(frame, timer_);
+    }
+}
+
+// The overlay labels (every frame) and the panel (in a window, or with --ui).
+void Session::drawUi(const Frame& frame, bool split) {
+    auto scope = timer_.pass("ui");
+    frame.bindTarget();
+    // Headless frames show no measured times: the image must not depend on the machine.
+    const double shownFrameMs = plan_.headless ? 0.0 : smoothedFrameMs_;
+    const PanelInfo panel{info_.title,
+                          info_.summary,
+                          "docs/" + info_.id + ".md",
+                          shaders_.lastError(),
+                          diagnostics_.first,
+                          shownFrameMs > 0.0 ? 1000.0 / shownFrameMs : 0.0,
+                          shownFrameMs,
+                          frame.time,
+                          clock_.paused(),
+                          compare_.note(),
+                          compare_.on() && !split};
+    // ImGui sizes a new window in its first frame and shows it from the second: a single
+    // headless frame builds one frame to throw away first.
+    for (int pass = (uiFrames_++ == 0 && plan_.headless) ? 0 : 1; pass < 2; ++pass) {
+        ui_.beginFrame(frame.width, frame.height, plan_.headless);
+        if (split) {
+            splitRender_.drawOverlays(frame);
+        } else {
+            chapter_.overlay(frame);
+        }
+        if (showUi_) {
+            drawChapterPanel(panel, params_, timer_, [this] { chapter_.ui(); });
+        }
+        if (pass == 0) {
+            ui_.discardFrame();
+        }
+    }
+    ui_.endFrame();
+}
+
+// No OpenGL error is allowed: headless runs and benchmarks stop at the first one.
+bool Session::checkErrors(long index) {
+    checkGlErrors(diagnostics_, index);
+    if (diagnostics_.errors > 0 && (plan_.headless || plan_.benchmark)) {
+        std::cerr << program_ << ": " << diagnostics_.first << "\n";
+        return false;
+    }
+    return true;
+}
+
+// The screenshot of the last frame, the benchmark's samples, the window's buffer swap.
+void Session::finishFrame(const Frame& frame, std::chrono::steady_clock::time_point cpuStart) {
+    const bool last = plan_.frameLimit > 0 && frame.index == plan_.frameLimit - 1;
+    if (last && !options_.screenshot.empty()) {
+        writePng(options_.screenshot, readTarget(frame.target, frame.width, frame.height));
+        std::cout << "wrote " << std::filesystem::absolute(options_.screenshot).string() << " ("
+                  << frame.width << "x" << frame.height << ")\n";
+    }
+    if (plan_.benchmark) {
+        glFinish();
+        timer_.collect(true);
+    }
+    if (!plan_.headless) {
+        window_.swapBuffers();
+    }
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpuStart)
+            .count();
+    if (!plan_.benchmark || frame.index % 2 == 0) {
+        frameTimes_.push_back(ms);
+    }
+    smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? ms : smoothedFrameMs_ * 0.95 + ms * 0.05;
+    if (calibration_) {
+        calibrationTimes_.push_back(calibration_->measure());  // the unit, in the same run
+    }
+}
+
+// The --benchmark table, once the frames are done.
+void Session::report() const {
+    if (!plan_.benchmark) {
+        return;
+    }
+    printBenchmark(
+        BenchmarkSamples{info_.id, options_.benchmarkFrames, plan_.headless ? options_.width : 0,
+                         plan_.headless ? options_.height : 0, frameTimes_, calibrationTimes_},
+        timer_);
+}
+
+}  // namespace water

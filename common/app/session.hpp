@@ -1,0 +1,73 @@
+// One run of a chapter, once the command line is checked: the chapter's resources and the
+// loop, in a window whose GL context exists. Each frame is the same few steps (Session::run).
+#pragma once
+
+#include "common/app/app.hpp"
+#include "common/app/calibration.hpp"
+#include "common/app/camera_input.hpp"
+#include "common/app/compare_mode.hpp"
+#include "common/app/gl_diagnostics.hpp"
+#include "common/app/run_plan.hpp"
+#include "common/app/ui.hpp"
+#include "common/app/window.hpp"
+#include "common/app/window_keys.hpp"
+#include "common/core/frame_clock.hpp"
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace water {
+
+class Session {
+  public:
+    Session(std::string program, Chapter& chapter, const ChapterInfo& info, Params& params,
+            const CompareSwitch& compare, const RunPlan& plan, Window& window,
+            GlDiagnostics& diagnostics);
+
+    // Runs the frames; returns the exit status (1 at the first OpenGL error of a headless run).
+    int run();
+
+  private:
+    void setUp();
+    bool chooseTarget(Frame& frame) const;
+    void advanceClock(Frame& frame);
+    void handleInput();
+    void placeCamera(Frame& frame);
+    void render(const Frame& frame, bool split);
+    void drawUi(const Frame& frame, bool split);
+    bool checkErrors(long index);
+    void finishFrame(const Frame& frame, std::chrono::steady_clock::time_point cpuStart);
+    void report() const;
+
+    std::string program_;
+    Chapter& chapter_;
+    const ChapterInfo& info_;
+    Params& params_;
+    const CompareSwitch& compare_;
+    const RunPlan& plan_;
+    const Options& options_;
+    Window& window_;
+    GlDiagnostics& diagnostics_;
+    ShaderLibrary shaders_;
+    UiLayer ui_;
+    FrameClock clock_;
+    SplitRender splitRender_;
+    std::optional<Framebuffer> offscreen_;
+    Camera camera_;
+    GpuTimer timer_;
+    CameraInput cameraInput_;
+    WindowKeys keys_;
+    bool showUi_ = false;
+    long uiFrames_ = 0;
+    double startClock_ = 0.0;
+    double wallDelta_ = 0.0;
+    double lastReloadCheck_ = 0.0;
+    double smoothedFrameMs_ = 0.0;
+    std::vector<double> frameTimes_;
+    std::optional<CalibrationPass> calibration_;
+    std::vector<double> calibrationTimes_;
+};
+
+}  // namespace water

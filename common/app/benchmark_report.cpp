@@ -25,20 +25,16 @@ Stats stats(std::vector<double> samples) {
     return {samples.front(), median, samples.back()};
 }
 
-// The first frame pays for shader compilation and uploads: it is left out when there are more.
-std::vector<double> withoutFirst(std::vector<double> samples) {
-    if (samples.size() > 1) {
-        samples.erase(samples.begin());
-    }
-    return samples;
-}
-
 }  // namespace
 
 void printBenchmark(const BenchmarkSamples& samples, const GpuTimer& timer) {
     std::printf("benchmark: %s, %d frames at %dx%d, %s\n", samples.chapterId.c_str(),
                 samples.frames, samples.width, samples.height, glVersionLine().c_str());
-    const Stats unit = stats(withoutFirst(samples.calibrationMs));
+    std::printf(
+        "warm-up: one frame before these, not counted (it compiles the shaders and "
+        "uploads the textures); of the %d, %d time each pass finished, %d the whole frame\n",
+        samples.frames, samples.frames / 2, samples.frames - samples.frames / 2);
+    const Stats unit = stats(samples.calibrationMs);
     const double u = unit.median > 0.0 ? unit.median : 1.0;
     std::printf(
         "calibration: 1.00 U = %.3f ms (min %.3f, max %.3f): one full-screen pass, a "
@@ -57,12 +53,12 @@ void printBenchmark(const BenchmarkSamples& samples, const GpuTimer& timer) {
                 "min", "median", "max", "U");
     for (const GpuTimer::PassTimes& pass : timer.passes()) {
         const Stats gpu = stats(pass.milliseconds);
-        const Stats clock = stats(withoutFirst(pass.finishedMilliseconds));
+        const Stats clock = stats(pass.finishedMilliseconds);
         std::printf("%-*s %9.3f %9.3f %9.3f  %9.3f %9.3f %9.3f  %7.2f\n", nameWidth,
                     pass.name.c_str(), gpu.min, gpu.median, gpu.max, clock.min, clock.median,
                     clock.max, clock.median / u);
     }
-    const Stats cpu = stats(withoutFirst(samples.frameMs));
+    const Stats cpu = stats(samples.frameMs);
     std::printf("%-*s %9s %9s %9s  %9.3f %9.3f %9.3f  %7.2f\n", nameWidth, "whole frame", "", "",
                 "", cpu.min, cpu.median, cpu.max, cpu.median / u);
     std::printf("frame time: median %.2f ms = %.2f U, %.1f frames per second\n", cpu.median,

@@ -12,10 +12,10 @@ namespace water {
 // What a benchmark run measured, besides the timer's passes.
 struct BenchmarkSamples {
     std::string chapterId;
-    int frames = 0;  // as asked for with --benchmark N
+    int frames = 0;  // as asked for with --benchmark N, after the warm-up frame
     int width = 0;   // the headless target's size (0x0 in a window)
     int height = 0;
-    std::vector<double> frameMs;        // the clock around whole frames
+    std::vector<double> frameMs;        // the clock around whole frames (the even ones)
     std::vector<double> calibrationMs;  // the unit, once a frame
 };
 

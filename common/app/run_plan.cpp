@@ -38,7 +38,8 @@ void applySettings(const Options& options, Params& params) {
         try {
             params.set(name, value);
         } catch (const ParamError& error) {
-            throw UsageError("bad argument '--set " + name + "=" + value + "': " + error.what());
+            throw UsageError("bad argument '--set " + printable(name + "=" + value) +
+                             "': " + error.what());
         }
     }
 }
@@ -56,7 +57,7 @@ CameraView chooseView(const ChapterInfo& info, const std::string& name) {
         for (const CameraView& v : info.views) {
             names += (names.empty() ? "" : ", ") + v.name;
         }
-        throw UsageError("bad argument '--view " + name + "': expected one of " + names);
+        throw UsageError("bad argument '--view " + printable(name) + "': expected one of " + names);
     }
     return *it;
 }
@@ -72,7 +73,7 @@ bool locateShaders(const std::string& program, const ChapterInfo& info, RunPlan&
             .string();
     plan.chapterShaders = plan.shaderRoot + "/" + info.id;
     if (!std::filesystem::is_directory(plan.chapterShaders)) {
-        std::cerr << program << ": shader folder not found: " << plan.chapterShaders
+        std::cerr << program << ": shader folder not found: " << printable(plan.chapterShaders)
                   << (options.shaderDir.empty() ? "" : " (from --shaders)") << "\n";
         return false;
     }
@@ -82,18 +83,18 @@ bool locateShaders(const std::string& program, const ChapterInfo& info, RunPlan&
 bool screenshotWritable(const std::string& program, const Options& options) {
     std::string reason;
     if (!options.screenshot.empty() && !canCreateFile(options.screenshot, reason)) {
-        std::cerr << program << ": cannot write screenshot " << options.screenshot << ": " << reason
-                  << "\n";
+        std::cerr << program << ": cannot write screenshot " << printable(options.screenshot)
+                  << ": " << reason << "\n";
         return false;
     }
     return true;
 }
 
-// How many frames: --benchmark N or --frames N; one headless or for a screenshot; else until
-// the window closes.
+// How many frames: --benchmark N (and its warm-up frame) or --frames N; one headless or for a
+// screenshot; else until the window closes.
 int frameLimit(const Options& options) {
     if (options.benchmarkFrames > 0) {
-        return options.benchmarkFrames;
+        return options.benchmarkFrames + 1;
     }
     if (options.frames) {
         return *options.frames;

@@ -133,8 +133,9 @@ void Session::placeCamera(Frame& frame) {
 // The chapter's update and render; in compare mode its lesson-off render first and the split.
 void Session::render(const Frame& frame, bool split) {
     // Benchmarks finish every pass in odd frames (the cost of each pass) and none in even ones
-    // (the cost of the whole frame, with the passes overlapping as usual).
-    timer_.setFinishEachPass(plan_.benchmark && frame.index % 2 == 1);
+    // (the cost of the whole frame, with the passes overlapping as usual), counted after the
+    // warm-up frame.
+    timer_.setFinishEachPass(plan_.benchmark && frame.index > 0 && (frame.index - 1) % 2 == 1);
     timer_.collect(false);
     if (split) {
         splitRender_.renderLessonOff(frame, timer_);
@@ -211,12 +212,24 @@ void Session::finishFrame(const Frame& frame, std::chrono::steady_clock::time_po
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpuStart)
             .count();
-    if (!plan_.benchmark || frame.index % 2 == 0) {
-        frameTimes_.push_back(ms);
-    }
     smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? ms : smoothedFrameMs_ * 0.95 + ms * 0.05;
-    if (calibration_) {
-        calibrationTimes_.push_back(calibration_->measure());  // the unit, in the same run
+    if (plan_.benchmark) {
+        recordBenchmark(frame, ms);
+    }
+}
+
+// A benchmark's samples of one frame. Its first frame is a warm-up (it compiles the shaders
+// and uploads the textures) and is not counted; of the others, the even ones time the whole
+// frame and the odd ones each pass (render()).
+void Session::recordBenchmark(const Frame& frame, double ms) {
+    const double unit = calibration_->measure();  // the unit, in the same run
+    if (frame.index == 0) {
+        timer_.discardSamples();
+        return;
+    }
+    calibrationTimes_.push_back(unit);
+    if ((frame.index - 1) % 2 == 0) {
+        frameTimes_.push_back(ms);
     }
 }
 

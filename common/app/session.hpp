@@ -39,6 +39,7 @@ class Session {
     void drawUi(const Frame& frame, bool split);
     bool checkErrors(long index);
     void finishFrame(const Frame& frame, std::chrono::steady_clock::time_point cpuStart);
+    void recordBenchmark(const Frame& frame, double ms);
     void report() const;
 
     std::string program_;

@@ -1,11 +1,14 @@
 #include "common/core/params.hpp"
 
+#include "common/core/cli.hpp"
+
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -16,13 +19,6 @@ std::string formatNumber(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.7g", value);
     return buffer;
-}
-
-bool parseDouble(const std::string& text, double& out) {
-    char* end = nullptr;
-    errno = 0;
-    out = std::strtod(text.c_str(), &end);
-    return !text.empty() && *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
 std::string lower(std::string text) {
@@ -46,35 +42,59 @@ bool isPowerOfTwo(int v) {
     return v > 0 && (v & (v - 1)) == 0;
 }
 
-glm::vec3 parseColor(const Param& p, const std::string& text) {
-    // "#rrggbb" or "r,g,b" with components in 0..1.
-    if (text.size() == 7 && text[0] == '#') {
-        char* end = nullptr;
-        const unsigned long rgb = std::strtoul(text.c_str() + 1, &end, 16);
-        if (*end == '\0') {
-            return glm::vec3(static_cast<float>((rgb >> 16) & 0xffu),
-                             static_cast<float>((rgb >> 8) & 0xffu),
-                             static_cast<float>(rgb & 0xffu)) /
-                   255.0f;
-        }
+int hexDigit(char c) {
+    if (c >= '0' && c <= '9') {
+        return c - '0';
     }
+    if (c >= 'a' && c <= 'f') {
+        return c - 'a' + 10;
+    }
+    if (c >= 'A' && c <= 'F') {
+        return c - 'A' + 10;
+    }
+    return -1;
+}
+
+// "#rrggbb" (six hex digits), or "r,g,b": three numbers in 0..1 (parseReal's grammar).
+std::optional<glm::vec3> parseColor(const std::string& text) {
     glm::vec3 c(0.0f);
-    std::stringstream stream(text);
-    std::string part;
-    int count = 0;
-    while (std::getline(stream, part, ',')) {
-        double v = 0.0;
-        if (count >= 3 || !parseDouble(part, v) || v < 0.0 || v > 1.0) {
-            count = -1;
-            break;
+    if (!text.empty() && text[0] == '#') {
+        if (text.size() != 7) {
+            return std::nullopt;
         }
-        c[count++] = static_cast<float>(v);
+        for (std::size_t k = 0; k < 3; ++k) {
+            const int high = hexDigit(text[1 + 2 * k]);
+            const int low = hexDigit(text[2 + 2 * k]);
+            if (high < 0 || low < 0) {
+                return std::nullopt;
+            }
+            c[static_cast<int>(k)] = static_cast<float>(high * 16 + low) / 255.0f;
+        }
+        return c;
     }
-    if (count != 3) {
-        throw ParamError("bad value '" + text + "' for " + p.name +
-                         ": expected a colour R,G,B with each in 0..1, or #rrggbb");
+    std::size_t start = 0;
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t comma = k < 2 ? text.find(',', start) : text.size();
+        if (comma == std::string::npos) {
+            return std::nullopt;
+        }
+        const std::optional<double> v = parseReal(text.substr(start, comma - start));
+        if (!v || *v < 0.0 || *v > 1.0) {
+            return std::nullopt;
+        }
+        c[k] = static_cast<float>(*v);
+        start = comma + 1;
     }
     return c;
+}
+
+// A real number that a float holds (beyond it, the cast would be undefined).
+std::optional<float> parseFloat(const std::string& text) {
+    const std::optional<double> v = parseReal(text);
+    if (!v || std::fabs(*v) > static_cast<double>(std::numeric_limits<float>::max())) {
+        return std::nullopt;
+    }
+    return static_cast<float>(*v);
 }
 
 }  // namespace
@@ -194,29 +214,28 @@ void Params::set(const std::string& name, const std::string& text) {
         for (const Param& p : params_) {
             names += (names.empty() ? "" : ", ") + p.name;
         }
-        throw ParamError("unknown parameter '" + name +
+        throw ParamError("unknown parameter '" + printable(name) +
                          "'; this chapter has: " + (names.empty() ? "(none)" : names));
     }
     const Param& p = *found;
-    const std::string bad = "bad value '" + text + "' for " + p.name + ": expected ";
+    const std::string bad = "bad value '" + printable(text) + "' for " + p.name + ": expected ";
     switch (p.type) {
         case ParamType::Float: {
-            double v = 0.0;
             // Compared as floats: the range ends were given as floats (0.1f is not 0.1).
-            if (!parseDouble(text, v) || static_cast<float>(v) < static_cast<float>(p.min) ||
-                static_cast<float>(v) > static_cast<float>(p.max)) {
+            const std::optional<float> v = parseFloat(text);
+            if (!v || *v < static_cast<float>(p.min) || *v > static_cast<float>(p.max)) {
                 throw ParamError(bad + "a number in " + p.rangeText());
             }
-            *std::get<float*>(p.target) = static_cast<float>(v);
+            *std::get<float*>(p.target) = *v;
             break;
         }
         case ParamType::Int: {
-            double v = 0.0;
-            if (!parseDouble(text, v) || v != std::floor(v) || v < p.min || v > p.max ||
-                (p.powerOfTwo && !isPowerOfTwo(static_cast<int>(v)))) {
+            const std::optional<long long> v = parseWhole(text);
+            if (!v || static_cast<double>(*v) < p.min || static_cast<double>(*v) > p.max ||
+                (p.powerOfTwo && !isPowerOfTwo(static_cast<int>(*v)))) {
                 throw ParamError(bad + "a whole number in " + p.rangeText());
             }
-            *std::get<int*>(p.target) = static_cast<int>(v);
+            *std::get<int*>(p.target) = static_cast<int>(*v);
             break;
         }
         case ParamType::Bool: {
@@ -230,9 +249,16 @@ void Params::set(const std::string& name, const std::string& text) {
             }
             break;
         }
-        case ParamType::Color:
-            *std::get<glm::vec3*>(p.target) = parseColor(p, text);
+        case ParamType::Color: {
+            const std::optional<glm::vec3> c = parseColor(text);
+            if (!c) {
+                throw ParamError(bad +
+                                 "a colour #rrggbb (six hex digits), or R,G,B with each in "
+                                 "0..1");
+            }
+            *std::get<glm::vec3*>(p.target) = *c;
             break;
+        }
         case ParamType::Choice: {
             // Case does not matter: "threepoint" picks "threePoint".
             const auto it =

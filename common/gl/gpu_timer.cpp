@@ -72,6 +72,13 @@ void GpuTimer::collect(bool wait) {
     }
 }
 
+void GpuTimer::discardSamples() {
+    for (PassTimes& pass : passes_) {
+        pass.milliseconds.clear();
+        pass.finishedMilliseconds.clear();
+    }
+}
+
 double GpuTimer::latest(const std::string& name) const {
     for (const PassTimes& pass : passes_) {
         if (pass.name == name && !pass.milliseconds.empty()) {

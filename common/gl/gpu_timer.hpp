@@ -53,6 +53,10 @@ class GpuTimer {
     };
     const std::vector<PassTimes>& passes() const { return passes_; }
 
+    // Forgets every sample taken so far, keeping the passes in their order: a benchmark's warm-up
+    // frame (shader compilation, uploads) is not counted. Call it after collect(true).
+    void discardSamples();
+
     // For the UI: the latest sample of a pass, or a negative value if none yet.
     double latest(const std::string& name) const;
 

@@ -175,3 +175,44 @@ TEST_CASE("params: a choice is found whatever its case", "[params]") {
     CHECK(method == 1);
     CHECK_THROWS_AS(params.set("normals.method", "three"), ParamError);
 }
+
+TEST_CASE("params: numbers take the command line's grammar", "[params]") {
+    Fixture f;
+    // Whole numbers are decimal only: hexadecimal is refused, not read as 16.
+    CHECK_THROWS_WITH(f.params.set("waves.count", "0x4"), Catch::Contains("'0x4'"));
+    CHECK_THROWS_AS(f.params.set("noise.size", "0x20"), ParamError);
+    CHECK_THROWS_AS(f.params.set("waves.count", "4.0"), ParamError);
+    CHECK_THROWS_AS(f.params.set("waves.count", "4e0"), ParamError);
+    CHECK_THROWS_AS(f.params.set("waves.count", " 4"), ParamError);
+    CHECK_THROWS_AS(f.params.set("noise.size", "99999999999999999999"), ParamError);
+    f.params.set("waves.count", "+4");
+    CHECK(f.count == 4);
+    f.params.set("noise.size", "0128");
+    CHECK(f.size == 128);
+    // Reals: a denormal in range is a number like any other; beyond a float is out of range.
+    f.params.set("light.intensity", "1e-310");
+    CHECK(f.intensity == 0.0f);
+    f.params.set("light.intensity", "2.5e-1");
+    CHECK(f.intensity == 0.25f);
+    CHECK_THROWS_AS(f.params.set("light.intensity", "1e39"), ParamError);
+    CHECK_THROWS_AS(f.params.set("light.intensity", "1e999"), ParamError);
+    CHECK_THROWS_AS(f.params.set("light.intensity", "0x1"), ParamError);
+    CHECK_THROWS_AS(f.params.set("light.intensity", "nan"), ParamError);
+    CHECK_THROWS_AS(f.params.set("light.intensity", "1 "), ParamError);
+    CHECK(f.intensity == 0.25f);
+}
+
+TEST_CASE("params: a colour is #rrggbb or three numbers in 0..1, nothing else", "[params]") {
+    Fixture f;
+    f.params.set("water.tint", "#FF8000");
+    CHECK(f.color == glm::vec3(1.0f, 128.0f / 255.0f, 0.0f));
+    f.params.set("water.tint", "1e-1,.5,1");
+    CHECK(f.color == glm::vec3(0.1f, 0.5f, 1.0f));
+    for (const char* bad : {"#-00001", "#0x00ff", "#ff800", "#ff80000", "#gg8000", "# ff800",
+                            "1,1,1,", ",1,1", "1,1", "1,,1", "1,1,1,1", " 1,1,1", "1, 1,1",
+                            "0x1,0,0", "-0.1,0,0", "1.1,0,0", "nan,0,0", "", "#"}) {
+        INFO("'" << bad << "'");
+        CHECK_THROWS_WITH(f.params.set("water.tint", bad), Catch::Contains("#rrggbb"));
+    }
+    CHECK(f.color == glm::vec3(0.1f, 0.5f, 1.0f));
+}

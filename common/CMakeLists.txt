@@ -45,6 +45,7 @@ target_compile_definitions(water_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIME
 
 add_library(water_gl STATIC
     gl/frame.cpp
+    gl/frame_limits.cpp
     gl/gl_objects.cpp
     gl/gpu_timer.cpp
     gl/mesh.cpp

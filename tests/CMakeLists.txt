@@ -42,6 +42,7 @@ add_executable(gl_tests
     gl/gl_context.cpp
     gl/test_caustics_energy.cpp
     gl/test_floating_heights.cpp
+    gl/test_frame_limits.cpp
     gl/test_gl_objects.cpp
     gl/test_gpu_timer.cpp
     gl/test_noise_texture.cpp
@@ -62,6 +63,13 @@ catch_discover_tests(gl_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
 # The run loop with a real window (its own executable: each run opens and closes GLFW).
 add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp)
 target_link_libraries(run_loop_tests PRIVATE water_app glfw Catch2::Catch2 water_warnings)
+target_compile_definitions(run_loop_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
+# With Xlib, the test minimises the window as a window manager would (Xvfb has none).
+find_package(X11)
+if(X11_FOUND)
+    target_link_libraries(run_loop_tests PRIVATE X11::X11)
+    target_compile_definitions(run_loop_tests PRIVATE WATER_TEST_X11)
+endif()
 catch_discover_tests(run_loop_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
 
 # Compares a rendered PNG with its reference (used by the golden-image tests).

@@ -6,11 +6,13 @@
 #include "common/app/run_plan.hpp"
 #include "common/app/session.hpp"
 #include "common/app/window.hpp"
+#include "common/gl/frame_limits.hpp"
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace water {
@@ -43,6 +45,12 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     window.emplace(plan.headless ? 64 : options.width, plan.headless ? 64 : options.height,
                    info.title + " - water rendering chapter " + info.id.substr(0, 2),
                    !plan.headless);
+    // --size is within the command line's limit; the driver may allow less.
+    const std::string refusal =
+        frameSizeRefusal(options.width, options.height, queryDriverLimits());
+    if (!refusal.empty()) {
+        throw std::runtime_error(refusal);
+    }
     // The session (and with it the shader library and the UI) goes before the chapter's GL
     // objects do, and those before the window and its context.
     Session session(program, *chapter, info, params, compare, plan, *window, diagnostics);

@@ -31,34 +31,62 @@ Session::Session(std::string program, Chapter& chapter, const ChapterInfo& info,
       clock_(FrameClock::fromOptions(options_.fixedTime, plan.headless || plan.benchmark)),
       splitRender_(chapter, info, params, compare) {}
 
+LoopStep nextLoopStep(const WindowState& window) {
+    if (window.headless) {
+        return LoopStep::Draw;
+    }
+    if (window.closing) {
+        return LoopStep::Stop;
+    }
+    if (window.iconified || window.framebufferWidth <= 0 || window.framebufferHeight <= 0) {
+        return LoopStep::Wait;
+    }
+    return LoopStep::Draw;
+}
+
 int Session::run() {
     setUp();
-    for (long index = 0; plan_.frameLimit < 0 || index < plan_.frameLimit; ++index) {
+    for (long index = 0; plan_.frameLimit < 0 || index < plan_.frameLimit;) {
         const auto cpuStart = std::chrono::steady_clock::now();
-        Frame frame;
-        frame.index = index;
-        glfwPollEvents();
-        if (!plan_.headless && window_.shouldClose()) {
+        const LoopStep step = waitForFrame();
+        if (step == LoopStep::Stop) {
             break;
         }
-        if (!chooseTarget(frame)) {  // a minimised window: nothing to draw
-            glfwWaitEventsTimeout(0.1);
-            --index;
+        if (step == LoopStep::Wait) {
             continue;
         }
+        Frame frame;
+        frame.index = index++;
+        chooseTarget(frame);
         advanceClock(frame);
         handleInput();
         placeCamera(frame);
         const bool split = compare_.active();  // read once: the panel may change it
         render(frame, split);
         drawUi(frame, split);
-        if (!checkErrors(index)) {
+        if (!checkErrors(frame.index)) {
             return 1;
         }
         finishFrame(frame, cpuStart);
     }
     report();
     return 0;
+}
+
+// The window's events since the last frame, and whether to draw. A minimised window sleeps
+// until an event comes (at most half a second, then it looks again): no frames, no CPU.
+LoopStep Session::waitForFrame() const {
+    glfwPollEvents();
+    WindowState state;
+    state.headless = plan_.headless;
+    state.closing = window_.shouldClose();
+    state.iconified = glfwGetWindowAttrib(window_.handle(), GLFW_ICONIFIED) == GLFW_TRUE;
+    window_.framebufferSize(state.framebufferWidth, state.framebufferHeight);
+    const LoopStep step = nextLoopStep(state);
+    if (step == LoopStep::Wait) {
+        glfwWaitEventsTimeout(0.5);
+    }
+    return step;
 }
 
 // GL debug output, the input callbacks, the chapter's own resources, the headless target.
@@ -87,16 +115,18 @@ void Session::setUp() {
     startClock_ = glfwGetTime();
 }
 
-// The surface this frame draws into and its size. False for a minimised window.
-bool Session::chooseTarget(Frame& frame) const {
+// The surface this frame draws into and its size.
+void Session::chooseTarget(Frame& frame) const {
     if (plan_.headless) {
         frame.width = options_.width;
         frame.height = options_.height;
         frame.target = offscreen_->id();
-        return true;
+        return;
     }
     window_.framebufferSize(frame.width, frame.height);
-    return frame.width > 0 && frame.height > 0;
+    // (Resized to 0x0 since waitForFrame() looked: drawn at 1x1, the next frame waits.)
+    frame.width = std::max(frame.width, 1);
+    frame.height = std::max(frame.height, 1);
 }
 
 void Session::advanceClock(Frame& frame) {

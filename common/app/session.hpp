@@ -20,6 +20,18 @@
 
 namespace water {
 
+// What the window allows the loop to do next: draw a frame, wait for an event (a minimised
+// window has nothing to show: it must not take the CPU), or stop (the window closes).
+enum class LoopStep { Draw, Wait, Stop };
+struct WindowState {
+    bool headless = false;  // headless frames never wait
+    bool closing = false;
+    bool iconified = false;
+    int framebufferWidth = 0;  // 0x0 where a minimised window's framebuffer shrinks
+    int framebufferHeight = 0;
+};
+LoopStep nextLoopStep(const WindowState& window);
+
 class Session {
   public:
     Session(std::string program, Chapter& chapter, const ChapterInfo& info, Params& params,
@@ -31,7 +43,8 @@ class Session {
 
   private:
     void setUp();
-    bool chooseTarget(Frame& frame) const;
+    LoopStep waitForFrame() const;
+    void chooseTarget(Frame& frame) const;
     void advanceClock(Frame& frame);
     void handleInput();
     void placeCamera(Frame& frame);

@@ -95,7 +95,9 @@ TEST_CASE("each pass gets its own query time, frame by frame, in the order they 
         CHECK(std::isfinite(busyTimes.milliseconds[frame]));
         CHECK(std::isfinite(idleTimes.milliseconds[frame]));
         CHECK(busyTimes.milliseconds[frame] > 0.0);
-        CHECK(idleTimes.milliseconds[frame] >= 0.0);
+        // The query of a finished pass lies within the clock around it (a query read from
+        // another pass, or not finished, would not).
+        CHECK(idleTimes.milliseconds[frame] <= idleTimes.finishedMilliseconds[frame] + 0.5);
         // The clock around a finished pass includes at least what the GPU spent on it.
         CHECK(busyTimes.finishedMilliseconds[frame] > 0.0);
     }
@@ -140,4 +142,37 @@ TEST_CASE("timer scopes must not nest", "[gl][timer]") {
     GpuTimer timer;
     auto outer = timer.pass("outer");
     CHECK_THROWS_AS(timer.pass("inner"), std::logic_error);
+}
+
+TEST_CASE("a benchmark's warm-up samples can be discarded, the passes stay in order",
+          "[gl][timer]") {
+    test::requireGlContext();
+    GpuTimer timer;
+    timer.setFinishEachPass(true);
+    Framebuffer target(GL_RGBA8);
+    target.resize(64, 64);
+    auto frame = [&] {
+        for (const char* name : {"first", "second"}) {
+            auto pass = timer.pass(name);
+            target.bind();
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+        glFinish();
+        timer.collect(true);
+    };
+    frame();
+    REQUIRE(timer.passes().size() == 2);
+    CHECK(timer.passes()[0].milliseconds.size() == 1);
+    timer.discardSamples();
+    CHECK(timer.passes()[0].milliseconds.empty());
+    CHECK(timer.passes()[1].finishedMilliseconds.empty());
+    CHECK(timer.latest("first") < 0.0);
+    frame();
+    frame();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    REQUIRE(timer.passes().size() == 2);
+    CHECK(timer.passes()[0].name == "first");
+    CHECK(timer.passes()[1].name == "second");
+    CHECK(timer.passes()[0].milliseconds.size() == 2);
+    CHECK(timer.passes()[1].finishedMilliseconds.size() == 2);
 }

@@ -50,7 +50,8 @@ add_library(water_gl STATIC
     gl/gpu_timer.cpp
     gl/mesh.cpp
     gl/noise_texture.cpp
-    gl/shader.cpp)
+    gl/shader.cpp
+    gl/uniform_check.cpp)
 target_link_libraries(water_gl PUBLIC water_core glad OpenGL::GL PRIVATE water_warnings)
 
 add_library(water_app STATIC

@@ -54,7 +54,8 @@ add_executable(gl_tests
     gl/test_parity_underwater_light.cpp
     gl/test_parity_water.cpp
     gl/test_parity_waves.cpp
-    gl/test_shader_errors.cpp)
+    gl/test_shader_errors.cpp
+    gl/test_uniform_check.cpp)
 target_include_directories(gl_tests PRIVATE gl)
 target_link_libraries(gl_tests PRIVATE water_scene Catch2::Catch2 water_warnings)
 target_compile_definitions(gl_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
@@ -769,5 +770,24 @@ water_shader_fault_test("missing shader names its path" 01_ads_lighting
     01_ads_lighting/object.frag missing "shader_faults/missing_01_ads_lighting/01_ads_lighting/object.frag: cannot read")
 water_shader_fault_test("compile error names file and line" 01_ads_lighting
     01_ads_lighting/object.frag broken "01_ads_lighting/object.frag:3: error")
+# A uniform misspelt on either side does not fail silently (common/gl/uniform_check.hpp): with
+# water.tintStrength spelt tintStrengh in the GLSL, chapter 02 names both ends, once each.
+add_test(NAME "cli: a misspelt uniform is named on stderr"
+    COMMAND ${CMAKE_COMMAND}
+        -DCHAPTER=$<TARGET_FILE:ch02_reflection_refraction> -DMODE=misspelt
+        -DSHADERS=${WATER_SHADER_DIR}
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/uniform_warning/misspelt
+        -DFROM=tintStrength -DTO=tintStrengh
+        "-DEXPECT=ch02_reflection_refraction: warning: parameter 'water\\.tintStrength' is a uniform in none of the chapter's programs \\(is its name misspelt here or in the GLSL\\?\\);ch02_reflection_refraction: warning: uniform 'water\\.tintStrengh' of [^ ]+/params\\.glsl is set by no parameter \\(is its name misspelt here or in the parameter's declaration\\?\\)"
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/uniform_warning_test.cmake)
+set_tests_properties("cli: a misspelt uniform is named on stderr" PROPERTIES LABELS "cli;gl")
+# ... and no chapter warns as it is, in any of its views.
+foreach(chapter IN LISTS water_chapters)
+    add_test(NAME "cli: ${chapter} sets every uniform, in every view"
+        COMMAND ${CMAKE_COMMAND} -DCHAPTER=$<TARGET_FILE:ch${chapter}> -DMODE=silent
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/uniform_warning_test.cmake)
+    set_tests_properties("cli: ${chapter} sets every uniform, in every view"
+        PROPERTIES LABELS "cli;gl")
+endforeach()
 water_shader_fault_test("error in an included file names that file" 02_reflection_refraction
     common/water.glsl broken "common/water.glsl:3: error")

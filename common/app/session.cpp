@@ -68,6 +68,7 @@ int Session::run() {
             return 1;
         }
         finishFrame(frame, cpuStart);
+        checkUniforms();
     }
     report();
     return 0;
@@ -194,7 +195,8 @@ void Session::drawUi(const Frame& frame, bool split) {
                           frame.time,
                           clock_.paused(),
                           compare_.note(),
-                          compare_.on() && !split};
+                          compare_.on() && !split,
+                          uniformWarnings_};
     // ImGui sizes a new window in its first frame and shows it from the second: a single
     // headless frame builds one frame to throw away first.
     for (int pass = (uiFrames_++ == 0 && plan_.headless) ? 0 : 1; pass < 2; ++pass) {
@@ -260,6 +262,18 @@ void Session::recordBenchmark(const Frame& frame, double ms) {
     calibrationTimes_.push_back(unit);
     if ((frame.index - 1) % 2 == 0) {
         frameTimes_.push_back(ms);
+    }
+}
+
+// Once the first frame has linked and drawn with the chapter's programs, and whenever the
+// library holds new ones: each uniform no parameter reaches, once, on stderr and in the panel.
+void Session::checkUniforms() {
+    if (!uniformCheck_.due(shaders_)) {
+        return;
+    }
+    for (const std::string& warning : uniformCheck_.check(params_, shaders_)) {
+        std::cerr << program_ << ": warning: " << warning << "\n";
+        uniformWarnings_.push_back(warning);
     }
 }
 

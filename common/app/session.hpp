@@ -12,6 +12,7 @@
 #include "common/app/window.hpp"
 #include "common/app/window_keys.hpp"
 #include "common/core/frame_clock.hpp"
+#include "common/gl/uniform_check.hpp"
 
 #include <chrono>
 #include <optional>
@@ -53,6 +54,7 @@ class Session {
     bool checkErrors(long index);
     void finishFrame(const Frame& frame, std::chrono::steady_clock::time_point cpuStart);
     void recordBenchmark(const Frame& frame, double ms);
+    void checkUniforms();
     void report() const;
 
     std::string program_;
@@ -82,6 +84,8 @@ class Session {
     std::vector<double> frameTimes_;
     std::optional<CalibrationPass> calibration_;
     std::vector<double> calibrationTimes_;
+    UniformCheck uniformCheck_;
+    std::vector<std::string> uniformWarnings_;
 };
 
 }  // namespace water

@@ -204,6 +204,11 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
                                info.shaderError.c_str());
             ImGui::PopStyleColor();
         }
+        for (const std::string& warning : info.warnings) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+            ImGui::TextWrapped("Warning: %s", warning.c_str());
+            ImGui::PopStyleColor();
+        }
         if (!info.glError.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
             ImGui::TextWrapped("%s", info.glError.c_str());

@@ -26,6 +26,8 @@ struct PanelInfo {
     bool paused = false;      // the clock is paused (key P)
     std::string compareNote;  // what the `compare` switch shows, or why this chapter has none
     bool compareRefused = false;  // `compare` is on but there is nothing to compare with
+    std::vector<std::string>
+        warnings;  // uniforms no parameter reaches (common/gl/uniform_check.hpp)
 };
 
 class UiLayer {

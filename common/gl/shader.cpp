@@ -76,6 +76,25 @@ Program Program::fromFiles(const std::string& vertexPath, const std::string& fra
 
 void Program::use() const {
     glUseProgram(program_.id());
+    used_ = true;
+}
+
+std::vector<std::string> Program::activeUniforms() const {
+    GLint count = 0;
+    GLint longest = 0;
+    glGetProgramiv(program_.id(), GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(program_.id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::vector<std::string> names;
+    std::vector<char> name(static_cast<std::size_t>(std::max(longest, 1)));
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = GL_NONE;
+        glGetActiveUniform(program_.id(), static_cast<GLuint>(i), static_cast<GLsizei>(name.size()),
+                           &length, &size, &type, name.data());
+        names.emplace_back(name.data(), static_cast<std::size_t>(length));
+    }
+    return names;
 }
 
 GLint Program::location(const std::string& name) const {
@@ -163,7 +182,16 @@ Program& ShaderLibrary::load(const std::string& vertex, const std::string& fragm
         std::make_unique<Program>(Program::fromFiles(path(vertex), path(fragment), root_, defines));
     const auto built = newestTime(*program);
     entries_.push_back(Entry{vertex, fragment, defines, std::move(program), built, {}});
+    ++revision_;
     return *entries_.back().program;
+}
+
+std::vector<const Program*> ShaderLibrary::programs() const {
+    std::vector<const Program*> programs;
+    for (const Entry& entry : entries_) {
+        programs.push_back(entry.program.get());
+    }
+    return programs;
 }
 
 void ShaderLibrary::reloadChanged() {
@@ -176,6 +204,7 @@ void ShaderLibrary::reloadChanged() {
                 *entry.program = Program::fromFiles(path(entry.vertex), path(entry.fragment), root_,
                                                     entry.defines);
                 entry.error.clear();
+                ++revision_;
             } catch (const ShaderError& error) {
                 entry.error = error.what();  // the last good program stays in use
             }

@@ -45,11 +45,19 @@ class Program {
     // The files this program was built from, for hot reload.
     const std::vector<std::string>& files() const { return files_; }
 
+    // For the uniform check (common/gl/uniform_check.hpp): the names of the active uniforms
+    // ("light.intensity", "waveList[0].amplitude"; an array by its first element), whether
+    // the program was drawn with (use()), and whether a setter was asked for a name.
+    std::vector<std::string> activeUniforms() const;
+    bool used() const { return used_; }
+    bool setsUniform(const std::string& name) const { return locations_.count(name) > 0; }
+
   private:
     GLint location(const std::string& name) const;
     ProgramObject program_;
     std::vector<std::string> files_;
     mutable std::unordered_map<std::string, GLint> locations_;
+    mutable bool used_ = false;
 };
 
 // Loads a chapter's programs from its shader folder and reloads them when a file changes.
@@ -74,6 +82,10 @@ class ShaderLibrary {
     const std::string& root() const { return root_; }
     std::string path(const std::string& name) const;
 
+    // Every program loaded so far, and a count that goes up whenever one is added or rebuilt.
+    std::vector<const Program*> programs() const;
+    unsigned revision() const { return revision_; }
+
   private:
     struct Entry {
         std::string vertex;
@@ -88,6 +100,7 @@ class ShaderLibrary {
     std::string chapterDir_;
     std::vector<Entry> entries_;
     std::string lastError_;
+    unsigned revision_ = 0;
 };
 
 }  // namespace water

@@ -2,6 +2,16 @@
 # or xvfb-run), "golden" (chapter images against tests/golden/), "cli" (command line).
 include(Catch)
 
+# Every test has a timeout, so that a regression that hangs (a window that never closes, a loop
+# that never ends) fails in seconds, not when CI gives up: 60 s each, the longest (compare mode
+# of a chapter: a dozen renders) 180 s. Debug and sanitizer builds run several times slower.
+set(WATER_TEST_TIMEOUT 60)
+set(WATER_LONG_TEST_TIMEOUT 180)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug" OR CMAKE_CXX_FLAGS MATCHES "sanitize")
+    math(EXPR WATER_TEST_TIMEOUT "${WATER_TEST_TIMEOUT} * 5")
+    math(EXPR WATER_LONG_TEST_TIMEOUT "${WATER_LONG_TEST_TIMEOUT} * 5")
+endif()
+
 # Pure unit tests of the math helpers in common/: no window, no GL.
 add_executable(unit_tests
     main.cpp
@@ -33,7 +43,8 @@ add_executable(unit_tests
     unit/test_wave_settings.cpp
     unit/test_waves.cpp)
 target_link_libraries(unit_tests PRIVATE water_core Catch2::Catch2 water_warnings)
-catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+catch_discover_tests(unit_tests TEST_PREFIX "unit: "
+    PROPERTIES LABELS unit TIMEOUT ${WATER_TEST_TIMEOUT})
 
 # Tests on the real driver: each GLSL helper against its C++ twin, the noise texture,
 # framebuffers, the pass timer, shader errors and hot reload.
@@ -59,7 +70,8 @@ add_executable(gl_tests
 target_include_directories(gl_tests PRIVATE gl)
 target_link_libraries(gl_tests PRIVATE water_scene Catch2::Catch2 water_warnings)
 target_compile_definitions(gl_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
-catch_discover_tests(gl_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
+catch_discover_tests(gl_tests TEST_PREFIX "gl: "
+    PROPERTIES LABELS gl TIMEOUT ${WATER_TEST_TIMEOUT})
 
 # The run loop with a real window (its own executable: each run opens and closes GLFW).
 add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp)
@@ -71,7 +83,8 @@ if(X11_FOUND)
     target_link_libraries(run_loop_tests PRIVATE X11::X11)
     target_compile_definitions(run_loop_tests PRIVATE WATER_TEST_X11)
 endif()
-catch_discover_tests(run_loop_tests TEST_PREFIX "gl: " PROPERTIES LABELS gl)
+catch_discover_tests(run_loop_tests TEST_PREFIX "gl: "
+    PROPERTIES LABELS gl TIMEOUT ${WATER_TEST_TIMEOUT})
 
 # Compares a rendered PNG with its reference (used by the golden-image tests).
 add_executable(image_compare tools/image_compare.cpp)
@@ -291,22 +304,41 @@ foreach(chapter IN LISTS water_chapters)
             "-DARGS=--headless;--size;320x180;--time;2"
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/compare_mode/${chapter}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_mode_test.cmake)
-    set_tests_properties("compare mode: ${chapter}" PROPERTIES LABELS "gl;cli")
+    set_tests_properties("compare mode: ${chapter}" PROPERTIES LABELS "gl;cli"
+        TIMEOUT ${WATER_LONG_TEST_TIMEOUT})
 endforeach()
 
 # Command-line and bad-input tests: run a chapter, check its exit status and its message.
-# water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [ENV <VAR=value>...] [NO_FILE <path>]
+# water_cli_test(NAME <name> EXIT <status> [OUTPUT <regex>] [GL] [WINDOW] [ENV <VAR=value>...]
+#                [NO_FILE <path>]
 #                [CHAPTER <folder> | SCRIPT <scripts/ file>] ARGS <arguments...>
 #                [OTHER_ARGS <arguments...>] [CHECK <image check>...])
 # A SCRIPT runs with the built executables (SKIP_BUILD=1, WATER_BUILD_DIR=this build).
+# A chapter runs --headless (one frame, unless --frames N or --benchmark N says otherwise), so
+# that a regression that lets a bad argument through fails in seconds instead of opening a
+# window that never closes; WINDOW marks a test that runs in a window on purpose, with --frames N.
 # With CHECK, the run writes a screenshot ("shot") and each check is one image_probe command line
 # on it (tests/tools/image_probe.cpp); OTHER_ARGS renders a second screenshot ("other") to
 # compare with, e.g. the same frame with one parameter changed.
 function(water_cli_test)
-    cmake_parse_arguments(T "GL" "NAME;EXIT;OUTPUT;NO_FILE;CHAPTER;SCRIPT"
+    cmake_parse_arguments(T "GL;WINDOW" "NAME;EXIT;OUTPUT;NO_FILE;CHAPTER;SCRIPT"
         "ARGS;ENV;OTHER_ARGS;CHECK" ${ARGN})
     if(NOT T_CHAPTER)
         set(T_CHAPTER 01_ads_lighting)
+    endif()
+    if(NOT T_SCRIPT)
+        foreach(run ARGS OTHER_ARGS)
+            if(NOT DEFINED T_${run})
+                continue()
+            endif()
+            set(needs --headless)
+            if(T_WINDOW AND run STREQUAL "ARGS")
+                set(needs --frames)
+            endif()
+            if(NOT needs IN_LIST T_${run})
+                message(FATAL_ERROR "cli test '${T_NAME}': its ${run} must have ${needs}")
+            endif()
+        endforeach()
     endif()
     set(image_args "")
     if(T_CHECK)
@@ -337,31 +369,68 @@ function(water_cli_test)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli)
 
-water_cli_test(NAME "unknown flag" EXIT 2 OUTPUT "unknown argument '--bogus'" ARGS --bogus)
-water_cli_test(NAME "size 0x0" EXIT 2 OUTPUT "bad argument '--size 0x0'.*WxH" ARGS --size 0x0)
-water_cli_test(NAME "size malformed" EXIT 2 OUTPUT "'--size big'" ARGS --size big)
-water_cli_test(NAME "time negative" EXIT 2 OUTPUT "'--time -3'" ARGS --time -3)
-water_cli_test(NAME "frames zero" EXIT 2 OUTPUT "'--frames 0'" ARGS --frames 0)
-water_cli_test(NAME "missing value" EXIT 2 OUTPUT "missing value for '--screenshot'" ARGS --screenshot)
+water_cli_test(NAME "unknown flag" EXIT 2 OUTPUT "unknown argument '--bogus'" ARGS --headless --bogus)
+water_cli_test(NAME "size 0x0" EXIT 2 OUTPUT "bad argument '--size 0x0'.*WxH" ARGS --headless --size 0x0)
+water_cli_test(NAME "size malformed" EXIT 2 OUTPUT "'--size big'" ARGS --headless --size big)
+water_cli_test(NAME "time negative" EXIT 2 OUTPUT "'--time -3'" ARGS --headless --time -3)
+water_cli_test(NAME "frames zero" EXIT 2 OUTPUT "'--frames 0'" ARGS --headless --frames 0)
+water_cli_test(NAME "missing value" EXIT 2 OUTPUT "missing value for '--screenshot'" ARGS --headless --screenshot)
 water_cli_test(NAME "unknown parameter" EXIT 2 OUTPUT "--set nosuch.param=1.*unknown parameter"
-    ARGS --set nosuch.param=1)
+    ARGS --headless --set nosuch.param=1)
 water_cli_test(NAME "parameter out of range" EXIT 2 OUTPUT "light.intensity.*0..3"
-    ARGS --set light.intensity=9)
-water_cli_test(NAME "bad choice" EXIT 2 OUTPUT "phong\\|blinn-phong" ARGS --set shading.model=flat)
+    ARGS --headless --set light.intensity=9)
+water_cli_test(NAME "bad choice" EXIT 2 OUTPUT "phong\\|blinn-phong" ARGS --headless --set shading.model=flat)
 water_cli_test(NAME "unknown view" EXIT 2 OUTPUT "'--view nowhere'.*front, side, top"
-    ARGS --view nowhere)
+    ARGS --headless --view nowhere)
 water_cli_test(NAME "missing shader folder" EXIT 1
     OUTPUT "shader folder not found: /nonexistent/shaders/01_ads_lighting"
     ARGS --headless --shaders /nonexistent/shaders)
 water_cli_test(NAME "unwritable screenshot" EXIT 1 OUTPUT "cannot write screenshot /nonexistent-dir/a.png"
     NO_FILE /nonexistent-dir/a.png ARGS --headless --screenshot /nonexistent-dir/a.png)
-water_cli_test(NAME "help" EXIT 0 OUTPUT "--headless.*--benchmark N.*views: front side top" ARGS --help)
+water_cli_test(NAME "help" EXIT 0 OUTPUT "--headless.*--benchmark N.*views: front side top" ARGS --headless --help)
 water_cli_test(NAME "list params" EXIT 0
     OUTPUT "name +value +range +glsl +meaning.*light.intensity +1 +0..3 +uniform +I_light.*\
 light.height +2.6 +0.3..6 +CPU +height"
-    ARGS --list-params)
+    ARGS --headless --list-params)
 water_cli_test(NAME "list params after set" EXIT 0 OUTPUT "shading.model +blinn-phong"
-    ARGS --set shading.model=blinn-phong --list-params)
+    ARGS --headless --set shading.model=blinn-phong --list-params)
+# One grammar for numbers and colours (README "Running a chapter"): decimal, no spaces, finite
+# values in range; #rrggbb or R,G,B in 0..1; no value empty.
+water_cli_test(NAME "size with spaces" EXIT 2 OUTPUT "bad argument '--size  160x 90': expected --size WxH"
+    ARGS --headless --size " 160x 90")
+water_cli_test(NAME "frames in hexadecimal" EXIT 2 OUTPUT "bad argument '--frames 0x2': expected --frames N"
+    ARGS --headless --frames 0x2)
+water_cli_test(NAME "time in hexadecimal" EXIT 2 OUTPUT "bad argument '--time 0x10'"
+    ARGS --headless --time 0x10)
+water_cli_test(NAME "empty view" EXIT 2 OUTPUT "bad argument '--view \"\"': expected --view NAME"
+    ARGS --headless --view=)
+water_cli_test(NAME "colour with a sign" EXIT 2 OUTPUT "bad value '#-00001' for light.color: expected a colour #rrggbb"
+    ARGS --headless "--set=light.color=#-00001")
+water_cli_test(NAME "colour in hexadecimal with 0x" EXIT 2 OUTPUT "bad value '#0x00ff' for light.color"
+    ARGS --headless "--set=light.color=#0x00ff")
+water_cli_test(NAME "colour with a fourth comma" EXIT 2 OUTPUT "bad value '1,1,1,' for light.color"
+    ARGS --headless --set light.color=1,1,1,)
+water_cli_test(NAME "integer parameter in hexadecimal" CHAPTER 03_noise EXIT 2
+    OUTPUT "bad value '0x10' for noise.seed: expected a whole number" ARGS --headless --set noise.seed=0x10)
+water_cli_test(NAME "power of two in hexadecimal" CHAPTER 03_noise EXIT 2
+    OUTPUT "bad value '0x20' for noise.size: expected a whole number" ARGS --headless --set noise.size=0x20)
+water_cli_test(NAME "a denormal in range is a number" CHAPTER 04_sine_waves EXIT 0
+    OUTPUT "\nwave1.direction +0 " ARGS --headless --set wave1.direction=1e-310 --list-params)
+# The size is capped before any window opens: 8192 on a side and 8192x4096 pixels (16384x16384
+# took 36 s and 5.5 GB).
+water_cli_test(NAME "size over 8192 a side" CHAPTER 04_sine_waves EXIT 2
+    OUTPUT "bad argument '--size 16384x16384': expected --size WxH, W and H whole numbers in 1..8192"
+    ARGS --headless --size 16384x16384)
+water_cli_test(NAME "size over 8192x4096 pixels" CHAPTER 04_sine_waves EXIT 2
+    OUTPUT "'--size 8192x8192'.*at most 33554432 \\(8192x4096\\)" ARGS --headless --size 8192x8192)
+# A benchmark is honest about its first frame, and counts its own frames.
+water_cli_test(NAME "benchmark of one frame" EXIT 2 OUTPUT "'--benchmark 1': expected --benchmark N, N a whole number in 2..100000"
+    ARGS --headless --benchmark 1)
+water_cli_test(NAME "benchmark with --frames" EXIT 2 OUTPUT "'--frames 1': --benchmark N renders N frames.*not both"
+    ARGS --headless --benchmark 3 --frames 1)
+water_cli_test(NAME "benchmark leaves the warm-up frame out" CHAPTER 03_noise GL EXIT 0
+    OUTPUT "benchmark: 03_noise, 2 frames at 64x36.*\nwarm-up: one frame before these, not counted"
+    ARGS --headless --size 64x36 --benchmark 2 --set compare=on)
 water_cli_test(NAME "needs OpenGL 3.3 core" GL EXIT 1
     OUTPUT "OpenGL 3.3 core profile is required, but this system offers OpenGL 3.0"
     ENV MESA_GL_VERSION_OVERRIDE=3.0 LIBGL_ALWAYS_SOFTWARE=1 __GLX_VENDOR_LIBRARY_NAME=mesa
@@ -389,7 +458,7 @@ water_cli_test(NAME "ui headless" GL EXIT 0 ARGS --headless --size 640x360 --ui 
 
 # Chapter 02: the water views, and framebuffers at extreme sizes.
 water_cli_test(NAME "02 unknown view" CHAPTER 02_reflection_refraction EXIT 2
-    OUTPUT "'--view sideways'.*above, below" ARGS --view sideways)
+    OUTPUT "'--view sideways'.*above, below" ARGS --headless --view sideways)
 # The centre of the above view is water: the one pixel must have its colour (reflection and
 # refraction textures of 1x1 and 0x0, which the framebuffers keep as 1x1).
 water_cli_test(NAME "02 size 1x1" CHAPTER 02_reflection_refraction GL EXIT 0
@@ -411,7 +480,7 @@ water_cli_test(NAME "02 size 1920x1080" CHAPTER 02_reflection_refraction GL EXIT
 # In a window the panel is drawn: the frame read back from the window is the headless frame
 # with --ui, pixel for pixel.
 water_cli_test(NAME "02 in a window" CHAPTER 02_reflection_refraction GL EXIT 0
-    ARGS --size 320x200 --frames 3 --view below --time 2
+    WINDOW ARGS --size 320x200 --frames 3 --view below --time 2
     OTHER_ARGS --headless --ui --size 320x200 --frames 3 --view below --time 2
     CHECK "shot size 320 200" "shot same all other all 0")
 # The insets are 80x45 at 8 pixels from the bottom-left corner (frame / 4): without them that
@@ -423,20 +492,30 @@ water_cli_test(NAME "02 insets off" CHAPTER 02_reflection_refraction GL EXIT 0
           "shot differs 96,127,80,45 other 96,127,80,45 30"
           "shot same 0,0,320,120 other 0,0,320,120 0")
 
+# Compare mode in a window is the headless split with the panel (but for the window's measured
+# frame rate, which the headless panel does not show), and its divider (light grey, 235) shows
+# above the panel.
 water_cli_test(NAME "03 compare in a window" CHAPTER 03_noise GL EXIT 0
-    ARGS --size 320x200 --frames 3 --set compare=on --view below)
+    WINDOW ARGS --size 320x200 --frames 3 --time 2 --set compare=on --view below
+    OTHER_ARGS --headless --ui --size 320x200 --frames 3 --time 2 --set compare=on --view below
+    CHECK "shot same all other all 0.05" "shot color 159,0,2,8 235,235,235 0")
+# At 1x1 the divider covers the one pixel; at 3x1 it covers two, and the third is the chapter
+# as it is.
 water_cli_test(NAME "03 compare at 1x1" CHAPTER 03_noise GL EXIT 0
-    ARGS --headless --size 1x1 --frames 2 --set compare=on --set noise.size=16 --set noise.zoom=4)
+    ARGS --headless --size 1x1 --frames 2 --set compare=on --set noise.size=16 --set noise.zoom=4
+    CHECK "shot color all 235,235,235 0")
 water_cli_test(NAME "03 compare at 3x1" CHAPTER 03_noise GL EXIT 0
-    ARGS --headless --size 3x1 --frames 2 --set compare=on --set noise.size=16 --set noise.zoom=4)
+    ARGS --headless --size 3x1 --frames 2 --set compare=on --set noise.size=16 --set noise.zoom=4
+    OTHER_ARGS --headless --size 3x1 --frames 2 --set noise.size=16 --set noise.zoom=4
+    CHECK "shot color 0,0,2,1 235,235,235 0" "shot same 2,0,1,1 other 2,0,1,1 0")
 water_cli_test(NAME "03 compare benchmark times both renders" CHAPTER 03_noise GL EXIT 0
     OUTPUT "off:reflection +[0-9.]+.*\nreflection +[0-9.]+.*\nsplit +[0-9.]+"
     ARGS --headless --size 160x90 --benchmark 3 --set compare=on)
 water_cli_test(NAME "01 has no comparison" EXIT 2
     OUTPUT "'--set compare=on': no comparison in this chapter: chapter 01 is the first chapter"
-    ARGS --set compare=on)
+    ARGS --headless --set compare=on)
 water_cli_test(NAME "01 help says why there is no comparison" EXIT 0
-    OUTPUT "compare: no comparison in this chapter: chapter 01 is the first chapter" ARGS --help)
+    OUTPUT "compare: no comparison in this chapter: chapter 01 is the first chapter" ARGS --headless --help)
 
 # scripts/compare.sh: two chapters side by side (tests/compare_script_test.cmake), and its bad
 # input: each refused with its status and message, and no file left.
@@ -448,7 +527,7 @@ add_test(NAME "compare.sh: halves are the chapters' own renders; a chapter has n
         -DA=02 -DB=03 -DVIEW=below -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compare_script
         -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_script_test.cmake)
 set_tests_properties("compare.sh: halves are the chapters' own renders; a chapter has no difference with itself"
-    PROPERTIES LABELS "gl;cli")
+    PROPERTIES LABELS "gl;cli" TIMEOUT ${WATER_TEST_TIMEOUT})
 set(water_no_file ${CMAKE_CURRENT_BINARY_DIR}/compare_refused.png)
 water_cli_test(NAME "compare.sh no such chapter" SCRIPT compare.sh EXIT 2
     OUTPUT "no chapter '99'; there are: 01 02" NO_FILE ${water_no_file}
@@ -532,9 +611,9 @@ water_cli_test(NAME "03 export to an unwritable path" CHAPTER 03_noise GL EXIT 1
     OUTPUT "/nonexistent-dir/n.nrrd" NO_FILE /nonexistent-dir/n.nrrd
     ARGS --headless --set noise.size=16 --set noise.zoom=4 --export-noise /nonexistent-dir/n.nrrd)
 water_cli_test(NAME "03 export without a file" CHAPTER 03_noise EXIT 2
-    OUTPUT "missing value for '--export-noise'" ARGS --export-noise)
+    OUTPUT "missing value for '--export-noise'" ARGS --headless --export-noise)
 water_cli_test(NAME "03 size not a power of two" CHAPTER 03_noise EXIT 2
-    OUTPUT "noise.size.*power of two" ARGS --set noise.size=48)
+    OUTPUT "noise.size.*power of two" ARGS --headless --set noise.size=48)
 # The zoom is capped at the size: zoom 64 on a 16-texel volume is the picture of zoom 16 (and
 # not of zoom 8, so the comparison can tell the zooms apart).
 water_cli_test(NAME "03 zoom larger than the volume" CHAPTER 03_noise GL EXIT 0
@@ -546,7 +625,7 @@ water_cli_test(NAME "03 zoom 8 is not zoom 16" CHAPTER 03_noise GL EXIT 0
     OTHER_ARGS --headless --size 320x180 --set noise.size=16 --set noise.zoom=16
     CHECK "shot differs all other all 3")
 water_cli_test(NAME "03 export flag only in chapter 03" EXIT 2
-    OUTPUT "unknown argument '--export-noise'" ARGS --export-noise n.nrrd)
+    OUTPUT "unknown argument '--export-noise'" ARGS --headless --export-noise n.nrrd)
 
 # Renders a chapter and checks its picture with a probe tool of tests/tools.
 # water_probe_test(NAME <name> CHAPTER <chapter> ARGS <arguments...> PROBE <tool> <its arguments...>)
@@ -567,17 +646,17 @@ endfunction()
 
 # Chapter 04: the waves' parameters, and the plot read back from the picture.
 water_cli_test(NAME "04 no waves" CHAPTER 04_sine_waves EXIT 2
-    OUTPUT "waves.count.*a whole number in 1..8" ARGS --set waves.count=0)
+    OUTPUT "waves.count.*a whole number in 1..8" ARGS --headless --set waves.count=0)
 water_cli_test(NAME "04 exponent not a whole number" CHAPTER 04_sine_waves EXIT 2
-    OUTPUT "wave1.exponent.*a whole number in 1..6" ARGS --set wave1.exponent=1.5)
+    OUTPUT "wave1.exponent.*a whole number in 1..6" ARGS --headless --set wave1.exponent=1.5)
 water_cli_test(NAME "04 exponent zero" CHAPTER 04_sine_waves EXIT 2
-    OUTPUT "wave2.exponent.*a whole number in 1..6" ARGS --set wave2.exponent=0)
+    OUTPUT "wave2.exponent.*a whole number in 1..6" ARGS --headless --set wave2.exponent=0)
 water_cli_test(NAME "04 unknown preset" CHAPTER 04_sine_waves EXIT 2
-    OUTPUT "waves.preset.*seed\\|calm\\|choppy" ARGS --set waves.preset=stormy)
+    OUTPUT "waves.preset.*seed\\|calm\\|choppy" ARGS --headless --set waves.preset=stormy)
 # A preset writes its waves when it is set: a --set after it still wins.
 water_cli_test(NAME "04 preset, then one wave changed" CHAPTER 04_sine_waves EXIT 0
     OUTPUT "waves.count +2 .*wave1.amplitude +0.2 "
-    ARGS --set waves.preset=calm --set wave1.amplitude=0.2 --list-params)
+    ARGS --headless --set waves.preset=calm --set wave1.amplitude=0.2 --list-params)
 # The displaced grid and the flat plane are different pictures; the waves move with the clock.
 water_cli_test(NAME "04 displaced grid" CHAPTER 04_sine_waves GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --set waves.plot=off --set waves.wireframe=on
@@ -611,9 +690,9 @@ foreach(method threePoint central)
         PROBE normal_probe ${method} -2.5,-3 -3,1 0,-3 2.5,2.8 -1,2.5 3,-0.5 0.2,0.3)
 endforeach()
 water_cli_test(NAME "05 unknown method" CHAPTER 05_wave_normals EXIT 2
-    OUTPUT "normals.method.*threePoint\\|central\\|analytic" ARGS --set normals.method=sobel)
+    OUTPUT "normals.method.*threePoint\\|central\\|analytic" ARGS --headless --set normals.method=sobel)
 water_cli_test(NAME "05 step of zero" CHAPTER 05_wave_normals EXIT 2
-    OUTPUT "normals.step.*0.25..8" ARGS --set normals.step=0)
+    OUTPUT "normals.step.*0.25..8" ARGS --headless --set normals.step=0)
 # The three methods draw different water; the error view is black where the estimate is exact.
 water_cli_test(NAME "05 central is not threePoint" CHAPTER 05_wave_normals GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view top --set normals.view=normals
@@ -644,11 +723,11 @@ water_probe_test(NAME "06 Fresnel below: Snell's window ends at 48.6 degrees" CH
          --set waves.height=0
     PROBE fresnel_probe 2,-1.7,2.6 1.1,-0.3,1.2 1.333 1.6,1.9 0.5,1.5 1.5,0.5 0.3,0.2)
 water_cli_test(NAME "06 ior below 1" CHAPTER 06_fresnel_fog EXIT 2
-    OUTPUT "water.ior.*a number in 1..2.5" ARGS --set water.ior=0.9)
+    OUTPUT "water.ior.*a number in 1..2.5" ARGS --headless --set water.ior=0.9)
 water_cli_test(NAME "06 unknown Fresnel model" CHAPTER 06_fresnel_fog EXIT 2
-    OUTPUT "fresnel.model.*schlick\\|exact\\|constant\\|textbook" ARGS --set fresnel.model=cook)
+    OUTPUT "fresnel.model.*schlick\\|exact\\|constant\\|textbook" ARGS --headless --set fresnel.model=cook)
 water_cli_test(NAME "06 unknown fog" CHAPTER 06_fresnel_fog EXIT 2
-    OUTPUT "fog.model.*off\\|linear\\|exp\\|exp2" ARGS --set fog.model=smoke)
+    OUTPUT "fog.model.*off\\|linear\\|exp\\|exp2" ARGS --headless --set fog.model=smoke)
 # Without the depth check, the moved refraction lookups find what stands in front of the surface
 # (the far wall and the pearl above the water line, which the refraction pass keeps up to the
 # clip overlap) and smear it into the water; with it they do not: the pictures differ there.
@@ -692,13 +771,18 @@ water_probe_test(NAME "07 the ball's waterline is where the water is" CHAPTER 07
          --set fresnel.view=weight
     PROBE waterline_probe)
 water_cli_test(NAME "07 unknown float model" CHAPTER 07_animated_water EXIT 2
-    OUTPUT "float.model.*follow\\|buoyancy" ARGS --set float.model=sink)
+    OUTPUT "float.model.*follow\\|buoyancy" ARGS --headless --set float.model=sink)
 water_cli_test(NAME "07 speed below 0" CHAPTER 07_animated_water EXIT 2
-    OUTPUT "animation.speed.*0..4" ARGS --set animation.speed=-1)
+    OUTPUT "animation.speed.*0..4" ARGS --headless --set animation.speed=-1)
 # With the volume repeated across the pool, the CPU's windows lie elsewhere in it (they threw
 # "lies in no window" when placed as if noise.tiles were 1).
+# They show where they float (the ball, the box and the ring on the water), and nothing else
+# changes in front of the pool.
 water_cli_test(NAME "07 the objects float on tiled noise" CHAPTER 07_animated_water GL EXIT 0
-    ARGS --headless --size 320x180 --time 2 --set noise.tiles=2.5)
+    ARGS --headless --size 320x180 --time 2 --set noise.tiles=2.5
+    OTHER_ARGS --headless --size 320x180 --time 2 --set noise.tiles=2.5 --set float.objects=off
+    CHECK "shot differs 88,60,112,50 other 88,60,112,50 3"
+          "shot same 0,120,320,60 other 0,120,320,60 0")
 
 # Chapter 08: the dive through the surface, at the crossing (the camera exactly at the water's
 # height at t = 3, and a hair above and below): no OpenGL error (a headless run stops at the
@@ -738,9 +822,9 @@ water_cli_test(NAME "08 the comparison's right half" CHAPTER 08_caustics GL EXIT
     OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=photons
     CHECK "shot same 160,26,160,154 other 160,26,160,154 0")
 water_cli_test(NAME "08 unknown caustics model" CHAPTER 08_caustics EXIT 2
-    OUTPUT "caustics.model.*bands\\|photons" ARGS --set caustics.model=rays)
+    OUTPUT "caustics.model.*bands\\|photons" ARGS --headless --set caustics.model=rays)
 water_cli_test(NAME "08 resolution not a power of two" CHAPTER 08_caustics EXIT 2
-    OUTPUT "caustics.resolution.*power of two" ARGS --set caustics.resolution=300)
+    OUTPUT "caustics.resolution.*power of two" ARGS --headless --set caustics.resolution=300)
 
 # The code is formatted by the repository's .clang-format (where clang-format is installed).
 find_program(WATER_CLANG_FORMAT NAMES clang-format clang-format-14 clang-format-15)
@@ -791,3 +875,15 @@ foreach(chapter IN LISTS water_chapters)
 endforeach()
 water_shader_fault_test("error in an included file names that file" 02_reflection_refraction
     common/water.glsl broken "common/water.glsl:3: error")
+
+# The default timeout for every test above that has none of its own.
+get_property(water_tests DIRECTORY PROPERTY TESTS)
+foreach(test IN LISTS water_tests)
+    if(NOT TEST "${test}")
+        continue()  # a piece of a name with a ';' in it (such a test sets its own timeout)
+    endif()
+    get_test_property("${test}" TIMEOUT timeout)
+    if(NOT timeout)
+        set_tests_properties("${test}" PROPERTIES TIMEOUT ${WATER_TEST_TIMEOUT})
+    endif()
+endforeach()

@@ -6,7 +6,7 @@
 # chapter's own, not the run loop's default), and --set compare=on must be refused with status 2
 # and that reason.
 # -DCHAPTER=exe -DTOOL=image_compose -DARGS=list -DOUTPUT=prefix
-execute_process(COMMAND "${CHAPTER}" --help RESULT_VARIABLE result OUTPUT_VARIABLE help)
+execute_process(COMMAND "${CHAPTER}" --headless --help RESULT_VARIABLE result OUTPUT_VARIABLE help)
 if(NOT result EQUAL 0)
     message(FATAL_ERROR "--help failed (exit ${result})")
 endif()

@@ -43,7 +43,7 @@ if(MODE STREQUAL "misspelt")
     return()
 endif()
 
-execute_process(COMMAND "${CHAPTER}" --help OUTPUT_VARIABLE help RESULT_VARIABLE result)
+execute_process(COMMAND "${CHAPTER}" --headless --help OUTPUT_VARIABLE help RESULT_VARIABLE result)
 if(NOT result EQUAL 0 OR NOT help MATCHES "\nviews:([^\n]*)")
     message(FATAL_ERROR "--help names no views")
 endif()

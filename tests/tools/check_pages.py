@@ -30,7 +30,7 @@ BARE_FILE = re.compile(r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*\.[a-z]+$")
 
 
 def chapter_parameters(exe):
-    listing = subprocess.run([exe, "--list-params"], capture_output=True, text=True, check=True)
+    listing = subprocess.run([exe, "--headless", "--list-params"], capture_output=True, text=True, check=True)
     return {line.split()[0] for line in listing.stdout.splitlines()[1:] if line.strip()}
 
 

@@ -18,6 +18,7 @@ add_executable(unit_tests
     unit/test_camera.cpp
     unit/test_caustics.cpp
     unit/test_cli.cpp
+    unit/test_cli_fuzz.cpp
     unit/test_floating.cpp
     unit/test_fog.cpp
     unit/test_frame_clock.cpp
@@ -43,6 +44,7 @@ add_executable(unit_tests
     unit/test_wave_settings.cpp
     unit/test_waves.cpp)
 target_link_libraries(unit_tests PRIVATE water_core Catch2::Catch2 water_warnings)
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(unit_tests TEST_PREFIX "unit: "
     PROPERTIES LABELS unit TIMEOUT ${WATER_TEST_TIMEOUT})
 
@@ -94,6 +96,10 @@ target_link_libraries(image_compare PRIVATE water_core water_warnings)
 # command-line tests that must show their effect in the picture.
 add_executable(image_probe tools/image_probe.cpp)
 target_link_libraries(image_probe PRIVATE water_core water_warnings)
+# Runs a chapter as a real process with generated argument lists (the command-line fuzz test).
+add_executable(cli_fuzz tools/cli_fuzz.cpp)
+target_include_directories(cli_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cli_fuzz PRIVATE water_warnings)
 # Reads a plotted curve back from a screenshot (chapter 04's superposition plot).
 add_executable(plot_probe tools/plot_probe.cpp)
 target_link_libraries(plot_probe PRIVATE water_core water_warnings)
@@ -394,6 +400,16 @@ light.height +2.6 +0.3..6 +CPU +height"
     ARGS --headless --list-params)
 water_cli_test(NAME "list params after set" EXIT 0 OUTPUT "shading.model +blinn-phong"
     ARGS --headless --set shading.model=blinn-phong --list-params)
+# The command line under fuzzing: 200 generated argument lists (seeded) run against chapter 01
+# as real processes, each headless, at most 64x64 and a few frames (most end at the command
+# line, without a GL context); each must exit 0, 1 or 2, with one line on stderr on error, and
+# never crash. The bulk (thousands of lists) is parsed in-process by the unit test
+# "fuzz: every generated command line ...".
+add_test(NAME "cli: fuzzed command lines exit 0, 1 or 2 with one line, never crash"
+    COMMAND cli_fuzz $<TARGET_FILE:ch01_ads_lighting> ${WATER_SHADER_DIR}
+        ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz 200 20240601)
+set_tests_properties("cli: fuzzed command lines exit 0, 1 or 2 with one line, never crash"
+    PROPERTIES LABELS "cli;gl")
 # One grammar for numbers and colours (README "Running a chapter"): decimal, no spaces, finite
 # values in range; #rrggbb or R,G,B in 0..1; no value empty.
 water_cli_test(NAME "size with spaces" EXIT 2 OUTPUT "bad argument '--size  160x 90': expected --size WxH"

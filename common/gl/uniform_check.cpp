@@ -1,16 +1,18 @@
 #include "common/gl/uniform_check.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 namespace water {
 namespace {
+
+bool isWordChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
 
 // The text without its comments (a comment becomes a space, so tokens stay apart).
 std::string withoutComments(const std::string& glsl) {
@@ -33,34 +35,82 @@ std::string withoutComments(const std::string& glsl) {
     return out;
 }
 
-// "float a, b[3]" -> its type and its names without array sizes: ("float", {"a", "b"}).
+// GLSL as its tokens: identifiers one space apart, other characters as they are, no other
+// whitespace, and every array index as "[]". "lights [i + 1] . color" is "lights[].color".
+std::string tokenText(const std::string& code) {
+    std::string out;
+    for (std::size_t i = 0; i < code.size();) {
+        const char c = code[i];
+        if (isWordChar(c)) {
+            if (!out.empty() && isWordChar(out.back())) {
+                out += ' ';
+            }
+            for (; i < code.size() && isWordChar(code[i]); ++i) {
+                out += code[i];
+            }
+        } else if (c == '[') {
+            int depth = 0;
+            for (; i < code.size(); ++i) {
+                depth += code[i] == '[' ? 1 : code[i] == ']' ? -1 : 0;
+                if (depth == 0) {
+                    break;
+                }
+            }
+            out += "[]";
+            ++i;
+        } else {
+            if (std::isspace(static_cast<unsigned char>(c)) == 0) {
+                out += c;
+            }
+            ++i;
+        }
+    }
+    return out;
+}
+
+// Whether code in tokenText's form reads `name` ("water.ior", "lights[0].color") as a whole.
+bool reads(const std::string& tokens, const std::string& name) {
+    const std::string wanted = tokenText(name);
+    for (std::size_t at = tokens.find(wanted); at != std::string::npos;
+         at = tokens.find(wanted, at + 1)) {
+        const std::size_t end = at + wanted.size();
+        const bool startsWord = at == 0 || (!isWordChar(tokens[at - 1]) && tokens[at - 1] != '.');
+        const bool endsWord = end == tokens.size() || !isWordChar(tokens[end]);
+        if (startsWord && endsWord) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// "highp float a, b[3]" -> its type and its names: ("float", {"a", "b"}).
 std::pair<std::string, std::vector<std::string>> declaration(const std::string& text) {
-    static const std::regex word(R"([A-Za-z_]\w*)");
-    static const std::set<std::string> qualifiers{"highp",  "mediump",       "lowp", "flat",
-                                                  "smooth", "noperspective", "const"};
+    static const std::vector<std::string> qualifiers{"highp",  "mediump",       "lowp", "flat",
+                                                     "smooth", "noperspective", "const"};
     std::string type;
     std::vector<std::string> names;
     std::stringstream parts(text);
     std::string part;
     while (std::getline(parts, part, ',')) {
-        const std::string beforeArray = part.substr(0, part.find('['));
-        std::vector<std::string> words;
-        for (auto it = std::sregex_iterator(beforeArray.begin(), beforeArray.end(), word);
-             it != std::sregex_iterator(); ++it) {
-            if (qualifiers.count(it->str()) == 0) {
-                words.push_back(it->str());
+        std::stringstream words(tokenText(part.substr(0, part.find('['))));
+        std::vector<std::string> kept;
+        std::string word;
+        while (words >> word) {
+            if (std::find(qualifiers.begin(), qualifiers.end(), word) == qualifiers.end()) {
+                kept.push_back(word);
             }
         }
-        if (type.empty() && words.size() >= 2) {
-            type = words[words.size() - 2];
+        if (type.empty() && kept.size() >= 2) {
+            type = kept[kept.size() - 2];
         }
-        if (!words.empty()) {
-            names.push_back(words.back());
+        if (!kept.empty()) {
+            names.push_back(kept.back());
         }
     }
     return {type, names};
 }
 
+// Each struct's members: (type, name) in order.
 using Structs = std::map<std::string, std::vector<std::pair<std::string, std::string>>>;
 
 void addMembers(const Structs& structs, const std::string& type, const std::string& prefix,
@@ -78,80 +128,57 @@ void addMembers(const Structs& structs, const std::string& type, const std::stri
     }
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-// "lights[0]" stays (a struct array's first element); "weights[0]" at the end is "weights".
-std::string withoutArrayEnd(const std::string& name) {
-    const std::string suffix = "[0]";
-    if (name.size() > suffix.size() &&
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-        return name.substr(0, name.size() - suffix.size());
+// The word that starts at `at` in tokenText's form, or empty.
+std::string wordAt(const std::string& tokens, std::size_t at) {
+    std::size_t end = at;
+    while (end < tokens.size() && isWordChar(tokens[end])) {
+        ++end;
     }
-    return name;
+    return tokens.substr(at, end - at);
 }
 
-// A shader file as the warnings name it: from the shader root, where it lies inside it.
-std::string shown(const std::string& file, const std::string& root) {
-    const std::filesystem::path relative = std::filesystem::path(file).lexically_relative(root);
-    return relative.empty() || *relative.begin() == ".." ? file : relative.string();
-}
-
-// A GLSL name as a pattern that finds it in code: "water.ior" also as "water . ior", and
-// "lights[0].color" as "lights[i].color".
-std::regex usePattern(const std::string& name) {
-    std::string pattern = "\\b";
-    bool inIndex = false;
-    for (const char c : name) {
-        if (c == '.') {
-            pattern += "\\s*\\.\\s*";
-        } else if (c == '[') {
-            pattern += "\\s*\\[[^\\]]*\\]";  // any index
-            inIndex = true;
-        } else if (c == ']') {
-            inIndex = false;
-        } else if (!inIndex) {
-            pattern += c;
+// Each place where the keyword starts a declaration, with the text up to `until` after it.
+std::vector<std::string> declarationsAfter(const std::string& tokens, const std::string& keyword,
+                                           char until) {
+    std::vector<std::string> found;
+    const std::string key = keyword + " ";
+    for (std::size_t at = tokens.find(key); at != std::string::npos;
+         at = tokens.find(key, at + 1)) {
+        if (at > 0 && isWordChar(tokens[at - 1])) {
+            continue;  // the end of a longer word
         }
+        const std::size_t start = at + key.size();
+        const std::size_t end = tokens.find(until, start);
+        if (end == std::string::npos) {
+            break;
+        }
+        found.push_back(tokens.substr(start, end - start));
     }
-    return std::regex(pattern + "\\b");
+    return found;
 }
 
-bool isParamsFile(const std::string& file) {
-    return std::filesystem::path(file).filename() == "params.glsl";
-}
-
-}  // namespace
-
-namespace {
-
-// The uniforms `glsl` declares: each member of a uniform struct by its full name and, with
-// `plain`, each uniform of another type by its own.
-std::vector<std::string> declaredUniforms(const std::string& glsl, bool plain) {
-    const std::string text = withoutComments(glsl);
+// The uniforms `tokens` (code in tokenText's form) declares: each member of a uniform struct by
+// its full name and, with `plain`, each uniform of another type by its own.
+std::vector<std::string> declaredUniforms(const std::string& tokens, bool plain) {
     Structs structs;
-    static const std::regex structDecl(R"(\bstruct\s+([A-Za-z_]\w*)\s*\{([^}]*)\})");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), structDecl);
-         it != std::sregex_iterator(); ++it) {
-        std::vector<std::pair<std::string, std::string>>& members = structs[(*it)[1].str()];
-        std::stringstream body((*it)[2].str());
+    for (const std::string& text : declarationsAfter(tokens, "struct", '}')) {
+        const std::string name = wordAt(text, 0);
+        const std::size_t open = text.find('{');
+        if (name.empty() || open == std::string::npos) {
+            continue;
+        }
+        std::vector<std::pair<std::string, std::string>>& members = structs[name];
+        std::stringstream body(text.substr(open + 1));
         std::string line;
         while (std::getline(body, line, ';')) {
             const auto [type, names] = declaration(line);
-            for (const std::string& name : names) {
-                members.emplace_back(type, name);
+            for (const std::string& member : names) {
+                members.emplace_back(type, member);
             }
         }
     }
     std::vector<std::string> out;
-    static const std::regex uniformDecl(R"(\buniform\s+([^;]+);)");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), uniformDecl);
-         it != std::sregex_iterator(); ++it) {
-        const std::string whole = (*it)[1].str();
+    for (const std::string& whole : declarationsAfter(tokens, "uniform", ';')) {
         const auto [type, names] = declaration(whole);
         const bool array = whole.find('[') != std::string::npos;
         for (const std::string& name : names) {
@@ -165,49 +192,101 @@ std::vector<std::string> declaredUniforms(const std::string& glsl, bool plain) {
     return out;
 }
 
-}  // namespace
-
-std::vector<std::string> uniformStructMembers(const std::string& glsl) {
-    return declaredUniforms(glsl, false);
+// "weights[0]" at the end is "weights" (an array by its first element); "lights[0].color" stays.
+std::string withoutArrayEnd(const std::string& name) {
+    const std::string suffix = "[0]";
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        return name.substr(0, name.size() - suffix.size());
+    }
+    return name;
 }
 
-// The members of a program's params.glsl structs that it uses but that nothing sets: active
-// (the driver keeps them), read by its code outside the params.glsl files (a driver may keep every
-// member of a struct it uses: Mesa does), and set neither by a parameter nor by code (a setter
-// asked for the name in any of the chapter's programs, as for sun.direction).
-std::vector<UniformCheck::UnsetMember> UniformCheck::unsetMembers(
-    const Program& program, const Params& params, const std::vector<const Program*>& programs) {
-    std::set<std::string> active;
+std::set<std::string> activeUniforms(const Program& program) {
+    std::set<std::string> names;
     for (const std::string& name : program.activeUniforms()) {
-        active.insert(withoutArrayEnd(name));
+        names.insert(withoutArrayEnd(name));
     }
-    std::string code;
-    for (const std::string& file : program.files()) {
-        if (!isParamsFile(file)) {
-            code += withoutComments(readFile(file)) + "\n";
+    return names;
+}
+
+bool isParamsFile(const std::string& file) {
+    return std::filesystem::path(file).filename() == "params.glsl";
+}
+
+// A shader file as the warnings name it: from the shader root, where it lies inside it.
+std::string shown(const std::string& file, const std::string& root) {
+    const std::filesystem::path relative = std::filesystem::path(file).lexically_relative(root);
+    return relative.empty() || *relative.begin() == ".." ? file : relative.string();
+}
+
+// What a check needs of a shader file, read once per check (the programs share their files).
+struct SourceFile {
+    std::vector<std::string> declared;  // every uniform, struct members by their full names
+    std::vector<std::string> members;   // the struct members only
+    std::string tokens;                 // its code in tokenText's form
+};
+
+class Sources {
+  public:
+    const SourceFile& operator[](const std::string& path) {
+        auto it = files_.find(path);
+        if (it == files_.end()) {
+            std::ifstream in(path, std::ios::binary);
+            std::stringstream text;
+            text << in.rdbuf();
+            const std::string tokens = tokenText(withoutComments(text.str()));
+            it = files_
+                     .emplace(path, SourceFile{declaredUniforms(tokens, true),
+                                               declaredUniforms(tokens, false), tokens})
+                     .first;
         }
+        return it->second;
     }
+
+  private:
+    std::map<std::string, SourceFile> files_;
+};
+
+// The members of a program's params.glsl structs that it uses but that nothing sets: active
+// (the driver keeps them), read by its code outside the params.glsl files (a driver may keep
+// every member of a struct it uses: Mesa does), and set neither by a parameter nor by code (a
+// setter asked for the name in any of the chapter's programs, as for sun.direction). Each as
+// (name, the params.glsl that declares it).
+std::vector<std::pair<std::string, std::string>> unsetMembers(
+    const Program& program, const Params& params, const std::vector<const Program*>& programs,
+    Sources& sources) {
+    const std::set<std::string> active = activeUniforms(program);
+    auto readByCode = [&](const std::string& name) {
+        return std::any_of(program.files().begin(), program.files().end(),
+                           [&](const std::string& file) {
+                               return !isParamsFile(file) && reads(sources[file].tokens, name);
+                           });
+    };
     auto setSomewhere = [&](const std::string& name) {
         const Param* p = params.find(name);
-        if (p != nullptr && p->uniform) {
-            return true;
-        }
-        return std::any_of(programs.begin(), programs.end(),
+        return (p != nullptr && p->uniform) ||
+               std::any_of(programs.begin(), programs.end(),
                            [&](const Program* other) { return other->setsUniform(name); });
     };
-    std::vector<UnsetMember> unset;
+    std::vector<std::pair<std::string, std::string>> unset;
     for (const std::string& file : program.files()) {
         if (!isParamsFile(file)) {
             continue;
         }
-        for (const std::string& member : uniformStructMembers(readFile(file))) {
-            if (active.count(member) > 0 && !setSomewhere(member) &&
-                std::regex_search(code, usePattern(member))) {
-                unset.push_back(UnsetMember{member, file});
+        for (const std::string& member : sources[file].members) {
+            if (active.count(member) > 0 && !setSomewhere(member) && readByCode(member)) {
+                unset.emplace_back(member, file);
             }
         }
     }
     return unset;
+}
+
+}  // namespace
+
+std::vector<std::string> uniformStructMembers(const std::string& glsl) {
+    return declaredUniforms(tokenText(withoutComments(glsl)), false);
 }
 
 std::string UniformCheck::stateOf(const ShaderLibrary& shaders) {
@@ -231,23 +310,19 @@ std::vector<std::string> UniformCheck::check(const Params& params, const ShaderL
         }
     };
     const std::vector<const Program*> programs = shaders.programs();
-    std::set<std::string> active;
+    Sources sources;
+    // A parameter's uniform: active in a program, or declared in a source (a variant may compile
+    // out the code that uses it, and with it the uniform).
+    std::set<std::string> known;
     for (const Program* program : programs) {
-        for (const std::string& name : program->activeUniforms()) {
-            active.insert(withoutArrayEnd(name));
-        }
-    }
-    // Declared in a source is enough: a variant may compile the code that uses it out.
-    std::set<std::string> declared;
-    for (const Program* program : programs) {
+        const std::set<std::string> active = activeUniforms(*program);
+        known.insert(active.begin(), active.end());
         for (const std::string& file : program->files()) {
-            for (const std::string& name : declaredUniforms(readFile(file), true)) {
-                declared.insert(name);
-            }
+            known.insert(sources[file].declared.begin(), sources[file].declared.end());
         }
     }
     for (const Param& p : params.all()) {
-        if (p.uniform && active.count(p.name) == 0 && declared.count(p.name) == 0) {
+        if (p.uniform && known.count(p.name) == 0) {
             warn(p.name, "parameter '" + p.name +
                              "' is a uniform in none of the chapter's programs (is its name "
                              "misspelt here or in the GLSL?)");
@@ -257,11 +332,10 @@ std::vector<std::string> UniformCheck::check(const Params& params, const ShaderL
         if (!program->used()) {
             continue;  // its uniforms are set when it is first drawn with
         }
-        for (const UnsetMember& member : unsetMembers(*program, params, programs)) {
-            warn(member.name, "uniform '" + member.name + "' of " +
-                                  shown(member.file, shaders.root()) +
-                                  " is set by no parameter (is its name misspelt here or in the "
-                                  "parameter's declaration?)");
+        for (const auto& [member, file] : unsetMembers(*program, params, programs, sources)) {
+            warn(member, "uniform '" + member + "' of " + shown(file, shaders.root()) +
+                             " is set by no parameter (is its name misspelt here or in the "
+                             "parameter's declaration?)");
         }
     }
     return warnings;

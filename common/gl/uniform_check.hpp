@@ -33,12 +33,6 @@ class UniformCheck {
     std::vector<std::string> check(const Params& params, const ShaderLibrary& shaders);
 
   private:
-    struct UnsetMember {
-        std::string name;  // "light.intensty"
-        std::string file;  // the params.glsl that declares it
-    };
-    static std::vector<UnsetMember> unsetMembers(const Program& program, const Params& params,
-                                                 const std::vector<const Program*>& programs);
     static std::string stateOf(const ShaderLibrary& shaders);
     std::string checked_ = "0:";  // the state of an empty library
     std::set<std::string> warned_;

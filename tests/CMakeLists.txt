@@ -408,8 +408,9 @@ water_cli_test(NAME "list params after set" EXIT 0 OUTPUT "shading.model +blinn-
 add_test(NAME "cli: fuzzed command lines exit 0, 1 or 2 with one line, never crash"
     COMMAND cli_fuzz $<TARGET_FILE:ch01_ads_lighting> ${WATER_SHADER_DIR}
         ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz 200 20240601)
+# (Under AddressSanitizer, as in the asan preset: the leaks it reports are the GL driver's.)
 set_tests_properties("cli: fuzzed command lines exit 0, 1 or 2 with one line, never crash"
-    PROPERTIES LABELS "cli;gl")
+    PROPERTIES LABELS "cli;gl" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 # One grammar for numbers and colours (README "Running a chapter"): decimal, no spaces, finite
 # values in range; #rrggbb or R,G,B in 0..1; no value empty.
 water_cli_test(NAME "size with spaces" EXIT 2 OUTPUT "bad argument '--size  160x 90': expected --size WxH"

@@ -142,8 +142,26 @@ std::vector<Wave> choppyWaves() {
             Wave{0.010f, 330.0f, 2.4f, 2.0f, 5.5f, 1.0f, 2}};
 }
 
+std::vector<Wave> poolWaves() {
+    // The seed's swell, snapped to the pool (as waves.tileable would) and its third wave a
+    // twelfth as high, so that it no longer carries almost all the height; and five ripples
+    // 0.6-0.75 m long from five directions. Every wave vector is a whole number of periods across
+    // the 8 m pool at the scale of 2 - (2, 2), (2, 1) and (3, 0) periods along x and z for the
+    // swell, (13, 3), (-4, 13), (-12, -6), (6, -12) and (-11, 4) for the ripples - so the water
+    // tiles whatever waves.tileable says.
+    //     A      theta     omega    phi   c     b     p
+    return {Wave{0.100f, 45.0f, 1.1107f, 1.0f, 0.0f, 0.0f, 2},
+            Wave{0.050f, 26.565f, 0.8781f, 1.0f, 1.0f, 0.0f, 1},
+            Wave{0.004f, 0.0f, 1.1781f, 1.0f, 0.0f, 2.0f, 3},
+            Wave{0.040f, 12.995f, 5.2393f, 4.0f, 0.0f, 0.0f, 1},
+            Wave{0.035f, 107.103f, 5.3413f, 5.0f, 1.7f, 0.0f, 1},
+            Wave{0.040f, 206.565f, 5.2686f, 4.0f, 4.1f, 0.0f, 1},
+            Wave{0.030f, 296.565f, 5.2686f, 3.0f, 2.9f, 0.0f, 1},
+            Wave{0.035f, 160.017f, 4.5964f, 3.0f, 5.3f, 0.0f, 1}};
+}
+
 const std::vector<std::string>& wavePresetNames() {
-    static const std::vector<std::string> names{"seed", "calm", "choppy"};
+    static const std::vector<std::string> names{"seed", "calm", "choppy", "pool"};
     return names;
 }
 
@@ -156,6 +174,9 @@ std::vector<Wave> wavePreset(const std::string& name) {
     }
     if (name == "choppy") {
         return choppyWaves();
+    }
+    if (name == "pool") {
+        return poolWaves();
     }
     std::string choices;
     for (const std::string& n : wavePresetNames()) {

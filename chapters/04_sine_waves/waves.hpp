@@ -66,6 +66,9 @@ std::vector<Wave> seedWaves();
 std::vector<Wave> calmWaves();
 // Six shorter waves from spread directions with sharpened crests ((sin + 1)^p): a rough sea.
 std::vector<Wave> choppyWaves();
+// A swimming pool's water: the seed's swell, lower, and short ripples from several directions,
+// tileable across the pool. No one wave carries more than a fifth of the height's variance.
+std::vector<Wave> poolWaves();
 // "seed", "calm", "choppy" (the choices of waves.preset; the first is the default).
 const std::vector<std::string>& wavePresetNames();
 // The preset of that name; throws std::invalid_argument listing the names for any other.

@@ -220,7 +220,7 @@ TEST_CASE("presets: seed first, each valid, looked up by name", "[waves]") {
     // Calm is lower and longer than choppy.
     CHECK(waveSumRange(calmWaves()).max - waveSumRange(calmWaves()).min <
           waveSumRange(choppyWaves()).max - waveSumRange(choppyWaves()).min);
-    CHECK_THROWS_WITH(wavePreset("stormy"), Catch::Contains("seed|calm|choppy"));
+    CHECK_THROWS_WITH(wavePreset("stormy"), Catch::Contains("seed|calm|choppy|pool"));
 }
 
 TEST_CASE("checkWave refuses exponents below 1 and non-finite values", "[waves]") {
@@ -457,4 +457,63 @@ TEST_CASE("WaveSliceMixer: slice by slice, in place, the volume fillWaveVolume m
     std::vector<float> slice(sliceSize);
     CHECK_THROWS_AS(mixer.mix(16, slice.data()), std::invalid_argument);
     CHECK_THROWS_AS(mixer.mix(-1, slice.data()), std::invalid_argument);
+}
+
+namespace {
+
+// Each wave's share of the variance of the sum over the pool (8 m at the scale of 2) and the
+// loop, sampled on a grid.
+std::vector<double> varianceShares(const std::vector<Wave>& waves) {
+    std::vector<double> variance;
+    double total = 0.0;
+    for (const Wave& w : waves) {
+        double sum = 0.0;
+        double squares = 0.0;
+        int n = 0;
+        for (int i = 0; i < 64; ++i) {
+            for (int j = 0; j < 64; ++j) {
+                for (int k = 0; k < 16; ++k) {
+                    const float x = 2.0f * (-4.0f + 8.0f * (static_cast<float>(i) + 0.5f) / 64.0f);
+                    const float z = 2.0f * (-4.0f + 8.0f * (static_cast<float>(j) + 0.5f) / 64.0f);
+                    const float t = 6.2831853f * static_cast<float>(k) / 16.0f;
+                    const double h = waveHeight(w, x, z, t);
+                    sum += h;
+                    squares += h * h;
+                    ++n;
+                }
+            }
+        }
+        const double mean = sum / n;
+        variance.push_back(squares / n - mean * mean);
+        total += variance.back();
+    }
+    for (double& v : variance) {
+        v /= total;
+    }
+    return variance;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the seed's third wave carries the seed's height; no pool wave carries more than a "
+    "fifth",
+    "[waves]") {
+    // W3 = 0.05 (sin + 2)^3 has 97% of the seed preset's variance: the sum looks like one wave.
+    const std::vector<double> seed = varianceShares(seedWaves());
+    CHECK(seed[2] > 0.95);
+    const std::vector<double> pool = varianceShares(poolWaves());
+    REQUIRE(pool.size() == 8);
+    for (double share : pool) {
+        CHECK(share < 0.2);
+    }
+}
+
+TEST_CASE("the pool's waves tile across the pool and loop in time", "[waves]") {
+    for (const Wave& w : poolWaves()) {
+        const TiledWave snapped = snapToTile(w, 8.0f, 2.0f);
+        CHECK(snapped.wave.directionDegrees == Approx(w.directionDegrees).margin(0.01));
+        CHECK(snapped.wave.spatialFrequency == Approx(w.spatialFrequency).margin(1e-4));
+        CHECK(w.timeFrequency == snapTimeFrequency(w.timeFrequency));
+    }
 }

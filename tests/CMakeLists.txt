@@ -254,7 +254,7 @@ endforeach()
 foreach(view above below)
     water_golden_test(07_animated_water ${view} AT 3.5)
     water_golden_test(07_animated_water ${view} AS 06_fresnel_fog
-        SET sunlight.refracted=off float.objects=off fresnel.plot=on)
+        SET sunlight.refracted=off float.objects=off fresnel.plot=on waves.preset=seed)
 endforeach()
 
 # Chapter 06 draws chapter 05's normals with chapters/05_wave_normals/lit_waves.cpp: with chapter 02's
@@ -270,7 +270,7 @@ water_golden_test(06_fresnel_fog above VARIANT central SET normals.method=centra
 foreach(view above below)
     water_golden_test(06_fresnel_fog ${view} AS 05_wave_normals
         SET fresnel.model=constant distortion.strength=0 fog.model=off underwater.model=off
-            fresnel.plot=off)
+            fresnel.plot=off normals.strength=4)
 endforeach()
 
 # Chapter 05 draws chapter 04's waves with chapters/04_sine_waves/sine_wave_water.cpp: without its lighting,
@@ -288,7 +288,7 @@ foreach(view above below)
     water_golden_test(04_sine_waves ${view})
     water_golden_test(04_sine_waves ${view} AS 03_noise
         SET waves.weight=0 waves.animate=off waves.displace=off waves.plot=off
-            waves.slicePanel=off noise.panels=on)
+            waves.slicePanel=off noise.panels=on noise.onWater=0.8)
 endforeach()
 
 # Same arguments, same bytes: every chapter, rendered twice with an animated (unfixed) clock.
@@ -770,10 +770,10 @@ water_cli_test(NAME "06 unknown fog" CHAPTER 06_fresnel_fog EXIT 2
 # clip overlap) and smear it into the water; with it they do not: the pictures differ there.
 water_cli_test(NAME "06 the distortion keeps objects in front out of the refraction"
     CHAPTER 06_fresnel_fog GL EXIT 0
-    ARGS --headless --size 320x180 --time 2 --set fresnel.plot=off --set distortion.fade=off
+    ARGS --headless --size 320x180 --time 2 --set fresnel.plot=off --set distortion.fade=off --set normals.strength=4
          --set distortion.strength=0.1
     OTHER_ARGS --headless --size 320x180 --time 2 --set fresnel.plot=off
-               --set distortion.strength=0.1
+               --set distortion.strength=0.1 --set normals.strength=4
     CHECK "shot differs 185,60,40,30 other 185,60,40,30 1")
 # The fog: the horizon is the fog colour (0.78, 0.74, 0.88) = (199, 189, 224).
 water_cli_test(NAME "06 the horizon fades into the fog" CHAPTER 06_fresnel_fog GL EXIT 0
@@ -878,7 +878,7 @@ water_cli_test(NAME "08 the dive past a trough shows the sky" CHAPTER 08_caustic
 # The bands and the photons are different light; both move with the waves.
 water_cli_test(NAME "08 photons are not bands" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below
-    OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=photons
+    OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=bands
     CHECK "shot differs 0,120,320,60 other 0,120,320,60 2")
 water_cli_test(NAME "08 the caustics move" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=photons
@@ -888,7 +888,7 @@ water_cli_test(NAME "08 the caustics move" CHAPTER 08_caustics GL EXIT 0
 # the labels).
 water_cli_test(NAME "08 the comparison's halves" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
-    OTHER_ARGS --headless --size 320x180 --time 2 --view below
+    OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=bands
     CHECK "shot same 0,26,160,154 other 0,26,160,154 0")
 water_cli_test(NAME "08 the comparison's right half" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on

@@ -23,7 +23,7 @@ class SineWaves final : public water::SineWaveWater {
                 views(),
                 {},
                 {{"waves.onWater=off", "waves.displace=off", "waves.plot=off",
-                  "waves.slicePanel=off", "noise.panels=on"},
+                  "waves.slicePanel=off", "noise.panels=on", "noise.onWater=0.8"},
                  ""}};
     }
 

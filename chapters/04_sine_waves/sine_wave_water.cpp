@@ -19,6 +19,8 @@ constexpr float kTwoPi = 6.28318530718f;
 void SineWaveWater::declare(Params& params) {
     NoisyWater::declare(params);
     params.setDefault("noise.panels", "off");
+    // The noise is the heights from here on: it moves the surface, it no longer paints it.
+    params.setDefault("noise.onWater", "0");
     declareWaveSettings(params, settings_, /*panelsByDefault=*/true);
 }
 

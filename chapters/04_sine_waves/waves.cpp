@@ -143,21 +143,20 @@ std::vector<Wave> choppyWaves() {
 }
 
 std::vector<Wave> poolWaves() {
-    // The seed's swell, snapped to the pool (as waves.tileable would) and its third wave a
-    // twelfth as high, so that it no longer carries almost all the height; and five ripples
-    // 0.6-0.75 m long from five directions. Every wave vector is a whole number of periods across
-    // the 8 m pool at the scale of 2 - (2, 2), (2, 1) and (3, 0) periods along x and z for the
-    // swell, (13, 3), (-4, 13), (-12, -6), (6, -12) and (-11, 4) for the ripples - so the water
-    // tiles whatever waves.tileable says.
+    // The seed's swell - its first two waves, snapped to the pool as waves.tileable would; its
+    // third, which carries almost all of the seed's height, is left out - and six ripples
+    // 0.57-0.65 m long from six directions about 60 degrees apart, so that their crests cross in
+    // cells rather than squares. Every wave vector is a whole number of periods across the 8 m
+    // pool at the scale of 2 (the pairs below), so the water tiles whatever waves.tileable says.
     //     A      theta     omega    phi   c     b     p
-    return {Wave{0.100f, 45.0f, 1.1107f, 1.0f, 0.0f, 0.0f, 2},
-            Wave{0.050f, 26.565f, 0.8781f, 1.0f, 1.0f, 0.0f, 1},
-            Wave{0.004f, 0.0f, 1.1781f, 1.0f, 0.0f, 2.0f, 3},
-            Wave{0.040f, 12.995f, 5.2393f, 4.0f, 0.0f, 0.0f, 1},
-            Wave{0.035f, 107.103f, 5.3413f, 5.0f, 1.7f, 0.0f, 1},
-            Wave{0.040f, 206.565f, 5.2686f, 4.0f, 4.1f, 0.0f, 1},
-            Wave{0.030f, 296.565f, 5.2686f, 3.0f, 2.9f, 0.0f, 1},
-            Wave{0.035f, 160.017f, 4.5964f, 3.0f, 5.3f, 0.0f, 1}};
+    return {Wave{0.100f, 45.0f, 1.1107f, 1.0f, 0.0f, 0.0f, 2},      // (2, 2)
+            Wave{0.050f, 26.565f, 0.8781f, 1.0f, 1.0f, 0.0f, 1},    // (2, 1)
+            Wave{0.035f, 8.746f, 5.1651f, 4.0f, 0.0f, 0.0f, 1},     // (13, 2), 0.61 m
+            Wave{0.030f, 71.565f, 4.9673f, 4.0f, 1.7f, 0.0f, 1},    // (4, 12), 0.63 m
+            Wave{0.035f, 135.000f, 4.9982f, 5.0f, 4.1f, 0.0f, 1},   // (-9, 9), 0.63 m
+            Wave{0.030f, 201.038f, 5.4697f, 4.0f, 2.9f, 0.0f, 1},   // (-13, -5), 0.57 m
+            Wave{0.030f, 255.964f, 4.8574f, 3.0f, 5.3f, 0.0f, 1},   // (-3, -12), 0.65 m
+            Wave{0.035f, 321.340f, 5.0290f, 5.0f, 0.9f, 0.0f, 1}};  // (10, -8), 0.62 m
 }
 
 const std::vector<std::string>& wavePresetNames() {

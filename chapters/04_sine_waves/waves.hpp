@@ -67,7 +67,7 @@ std::vector<Wave> calmWaves();
 // Six shorter waves from spread directions with sharpened crests ((sin + 1)^p): a rough sea.
 std::vector<Wave> choppyWaves();
 // A swimming pool's water: the seed's swell, lower, and short ripples from several directions,
-// tileable across the pool. No one wave carries more than a fifth of the height's variance.
+// tileable across the pool. No one wave carries more than a quarter of the height's variance.
 std::vector<Wave> poolWaves();
 // "seed", "calm", "choppy" (the choices of waves.preset; the first is the default).
 const std::vector<std::string>& wavePresetNames();

@@ -22,7 +22,7 @@ class FresnelFog final : public water::OpticalWater {
                 views(),
                 {},
                 {{"fresnel.model=constant", "distortion.strength=0", "fog.model=off",
-                  "underwater.model=off", "fresnel.plot=off"},
+                  "underwater.model=off", "fresnel.plot=off", "normals.strength=4"},
                  ""}};
     }
 };

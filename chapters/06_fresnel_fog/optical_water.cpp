@@ -32,6 +32,9 @@ float modelFresnel(FresnelModel model, float cosTheta, float n1, float n2, float
 
 void OpticalWater::declare(Params& params) {
     LitWaves::declare(params);
+    // From here on the light, the lookups, Fresnel and the caustics see the surface as it is
+    // drawn (chapter 05 shows its normals four times steeper, to make them easy to see).
+    params.setDefault("normals.strength", "1");
     params.addFloat("water.ior", &ior_, kIorWater, 1.0f, 2.5f,
                     "index of refraction n of the water (air is 1)");
     params.addChoice("distortion.model", &distortionModel_, {"projective", "textbook"},

@@ -42,10 +42,23 @@ glm::vec3 surfaceEntryPoint(glm::vec3 point, glm::vec3 refractedDirection, float
            refractedDirection * ((surfaceHeight - point.y) / downwardCosine(refractedDirection));
 }
 
+float refractedBeamWidening(glm::vec3 toSun, glm::vec3 normal, float iorWater) {
+    const float cosI = glm::dot(toSun, normal);
+    if (cosI <= 0.0f) {
+        return 0.0f;
+    }
+    const float cosT = -glm::dot(refractedSunDirection(toSun, normal, iorWater), normal);
+    return cosT / cosI;
+}
+
 glm::vec3 underwaterSunLight(glm::vec3 toSun, glm::vec3 normal, float iorWater, float depth,
                              glm::vec3 sigma) {
+    const float widening = refractedBeamWidening(toSun, normal, iorWater);
+    if (widening <= 0.0f) {
+        return glm::vec3(0.0f);
+    }
     const glm::vec3 refracted = refractedSunDirection(toSun, normal, iorWater);
-    return sunTransmittance(toSun, normal, iorWater) *
+    return sunTransmittance(toSun, normal, iorWater) / widening *
            beerLambertTransmittance(sigma, waterPathLength(refracted, depth));
 }
 

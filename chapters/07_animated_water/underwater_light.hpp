@@ -40,9 +40,21 @@ float waterPathLength(glm::vec3 refractedDirection, float depth);
 // from: S = P + (-r) (h - P.y) / (-r.y), for a flat surface. The same 1e-4 guard on -r.y.
 glm::vec3 surfaceEntryPoint(glm::vec3 point, glm::vec3 refractedDirection, float surfaceHeight);
 
-// The sunlight left at a point `depth` below the surface, per channel, for unit sunlight:
-// sunTransmittance * exp(-sigma * waterPathLength(refracted, depth)), with sigma the water's
-// absorption (e.g. clearWaterAbsorption() from fog.hpp).
+// How much wider the beam is across its direction after it bent: cos theta_t / cos theta_i,
+// the cosines of the refracted and the incoming ray with the normal. The light that crosses an
+// area A of the surface was a beam A cos theta_i wide and becomes one A cos theta_t wide, so its
+// irradiance across the beam falls by this much (1 with the sun overhead; 0.8477 / 0.7071 = 1.199
+// at 45 degrees). 0 when the sun is behind the surface.
+float refractedBeamWidening(glm::vec3 toSun, glm::vec3 normal, float iorWater);
+
+// The sunlight at a point `depth` below the surface, across the refracted beam, per channel, for
+// unit sunlight across the sun's: sunTransmittance / refractedBeamWidening *
+// exp(-sigma * waterPathLength(refracted, depth)), with sigma the water's absorption (e.g.
+// clearWaterAbsorption() from fog.hpp). Times N.L with the refracted direction, this is what a
+// surface there receives: on a floor under flat water, (1 - F) exp(-sigma L) cos theta_i, the
+// dry floor's cos theta_i less what the surface reflects and the water absorbs, never more.
+glm::vec3 underwaterSunLight(glm::vec3 toSun, glm::vec3 normal, float iorWater, float depth,
+                             glm::vec3 sigma);
 glm::vec3 underwaterSunLight(glm::vec3 toSun, glm::vec3 normal, float iorWater, float depth,
                              glm::vec3 sigma);
 

@@ -1,5 +1,6 @@
 #include "chapters/08_caustics/caustic_water.hpp"
 
+#include "chapters/07_animated_water/underwater_light.hpp"
 #include "common/app/ui.hpp"
 #include "common/core/mesh_data.hpp"
 
@@ -21,15 +22,17 @@ std::vector<CameraView> CausticWater::views() {
 
 void CausticWater::declare(Params& params) {
     AnimatedWater::declare(params);
-    params.addChoice("caustics.model", &model_, {"bands", "photons"}, CausticsModel::Bands,
+    params.addChoice("caustics.model", &model_, {"bands", "photons"}, CausticsModel::Photons,
                      "the seed's light bands, or light gathered along refracted rays");
     params.addFloat("caustics.frequency", &frequency_, 8.0f, 1.0f, 32.0f,
                     "bands: w, the frequency of the pattern (the lookup at w p)");
     params.addFloat("caustics.sharpness", &sharpness_, 4.0f, 1.0f, 16.0f,
                     "bands: the seed's strength; larger = thinner bands");
-    params.addFloat("caustics.intensity", &intensity_, 0.6f, 0.0f, 2.0f,
-                    "how much light the caustics add");
-    params.addColor("caustics.tint", &tint_, {0.85f, 1.0f, 0.95f}, "the caustics' colour");
+    params.addFloat("caustics.intensity", &intensity_, 1.0f, 0.0f, 2.0f,
+                    "bands: how much light they add; photons: 1 the light gathered as it is, 0 "
+                    "flat water's even light");
+    params.addColor("caustics.tint", &tint_, {1.0f, 1.0f, 1.0f},
+                    "the caustics' colour (photons: of all the sunlight under the water)");
     params.addBool("caustics.shadows", &shadows_, true,
                    "photons: the floating objects block the light");
     params
@@ -97,7 +100,21 @@ void CausticWater::setPassUniforms(const Program& solids) const {
     AnimatedWater::setPassUniforms(solids);
     solids.setTexture("causticsTexture", causticsTarget_->color(), kCausticsUnit);
     solids.set("poolWidth", poolWidth());
-    solids.set("floorY", pool().layout().floorY);
+    setNet(solids);
+}
+
+CausticNet CausticWater::net() const {
+    const PoolLayout& layout = pool().layout();
+    const glm::vec3 flatDown = refractedSunDirection(poolSunDirection(), {0.0f, 1.0f, 0.0f}, ior());
+    return causticNet(layout.halfWidth, layout.floorY, layout.deckY - layout.floorY, flatDown);
+}
+
+void CausticWater::setNet(const Program& program) const {
+    const CausticNet n = net();
+    program.set("net.halfWidth", n.halfWidth);
+    program.set("net.floorY", n.floorY);
+    program.set("net.wallHeight", n.wallHeight);
+    program.set("net.signs", n.signs);
 }
 
 void CausticWater::drawPhotons() {
@@ -113,9 +130,9 @@ void CausticWater::drawPhotons() {
     photons_->setParams(params());
     photons_->set("sun.direction", poolSunDirection());
     photons_->set("poolWidth", poolWidth());
-    photons_->set("floorY", pool().layout().floorY);
     photons_->set("heightMean", heightStats().mean);
-    const float texel = poolWidth() / static_cast<float>(resolution_);
+    setNet(*photons_);
+    const float texel = netSide(net()) / static_cast<float>(resolution_);
     photons_->set("texelArea", texel * texel);
     const std::vector<glm::vec4> spheres = boundingSpheres();
     for (std::size_t i = 0; i < spheres.size(); ++i) {  // the shader's objects[3]

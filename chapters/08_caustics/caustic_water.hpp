@@ -8,6 +8,7 @@
 #pragma once
 
 #include "chapters/07_animated_water/animated_water.hpp"
+#include "chapters/08_caustics/caustics.hpp"
 
 #include <optional>
 #include <vector>
@@ -46,8 +47,12 @@ class CausticWater : public AnimatedWater {
     void setPassUniforms(const Program& solids) const override;
 
   private:
-    // The photon pass: the grid's cells, landed on the floor, add up in the floor's texture.
+    // The photon pass: the grid's cells, landed on the floor and the lit walls, add up in the
+    // texture of the pool's net.
     void drawPhotons();
+    // The pool's net for the light under flat water (caustics.hpp), and as the uniform `net`.
+    CausticNet net() const;
+    void setNet(const Program& program) const;
 
     // Values come from declare(); the members only hold them.
     CausticsModel model_ = CausticsModel::Bands;

@@ -3,6 +3,7 @@
 #include "chapters/07_animated_water/underwater_light.hpp"
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
@@ -88,6 +89,50 @@ CausticCell causticCell(const std::array<glm::vec3, 4>& surfaceCorners,
     cell.landedArea = horizontalQuadArea(l[0], l[1], l[2], l[3]);
     cell.brightness = causticBrightness(cell.surfaceArea, cell.landedArea, maxBrightness);
     return cell;
+}
+
+CausticNet causticNet(float halfWidth, float floorY, float wallHeight, glm::vec3 direction) {
+    return {halfWidth,
+            floorY,
+            wallHeight,
+            {direction.x < 0.0f ? -1.0f : 1.0f, direction.z < 0.0f ? -1.0f : 1.0f}};
+}
+
+glm::vec3 firstPoolHit(const CausticNet& net, glm::vec3 point, glm::vec3 direction) {
+    // In the mirrored frame the lit walls are at +w: the ray meets them where it goes that way.
+    const glm::vec2 along = glm::vec2(direction.x, direction.z) * net.signs;
+    const glm::vec2 at = glm::vec2(point.x, point.z) * net.signs;
+    float t = (net.floorY - point.y) / std::min(direction.y, -1e-6f);
+    for (int axis = 0; axis < 2; ++axis) {
+        if (along[axis] > 1e-6f) {
+            t = std::min(t, (net.halfWidth - at[axis]) / along[axis]);
+        }
+    }
+    return point + direction * std::max(t, 0.0f);
+}
+
+glm::vec2 netPoint(const CausticNet& net, glm::vec3 poolPoint) {
+    glm::vec2 p = glm::vec2(poolPoint.x, poolPoint.z) * net.signs;
+    const float height = std::max(poolPoint.y - net.floorY, 0.0f);
+    // On a lit wall (at +w in the mirrored frame), its height above the floor goes outwards.
+    for (int axis = 0; axis < 2; ++axis) {
+        if (p[axis] >= net.halfWidth - 1e-4f) {
+            p[axis] = net.halfWidth + height;
+        }
+    }
+    return p;
+}
+
+float netSide(const CausticNet& net) {
+    return 2.0f * net.halfWidth + net.wallHeight;
+}
+
+glm::vec2 netTextureCoordinate(const CausticNet& net, glm::vec3 poolPoint) {
+    return (netPoint(net, poolPoint) + net.halfWidth) / netSide(net);
+}
+
+float flatNetGathering(glm::vec3 normal, glm::vec3 direction) {
+    return std::max(glm::dot(normal, -direction), 0.0f) / std::max(-direction.y, 1e-6f);
 }
 
 }  // namespace water

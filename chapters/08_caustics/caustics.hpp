@@ -83,4 +83,39 @@ CausticCell causticCell(const std::array<glm::vec3, 4>& surfaceCorners,
                         const std::array<glm::vec3, 4>& refractedDirections, float floorY,
                         float maxBrightness);
 
+// Where the refracted light lands: on the floor or on one of the two walls it travels towards.
+// The photon texture holds the three unfolded into one square, the box's net: the floor
+// [-w, w]^2 in the middle, each lit wall folded down outwards from its bottom edge, so that the
+// floor and a wall meet along their shared edge and a cell of light that lands across it stays
+// whole. A light that travels towards +x and +z (the pool's sun shines from -x, -z) lights the
+// walls at x = +w and z = +w; `signs` mirrors the other cases onto that one. The net is isometric:
+// an area on it is the same area on the pool.
+struct CausticNet {
+    float halfWidth = 4.0f;  // w: the pool spans x, z in [-w, w]
+    float floorY = -2.0f;
+    float wallHeight = 2.4f;      // from the floor to the top of the walls
+    glm::vec2 signs{1.0f, 1.0f};  // the signs of the light's x and z travel
+};
+
+// The net of a pool for light travelling along `direction` (its horizontal signs; 0 counts as +).
+CausticNet causticNet(float halfWidth, float floorY, float wallHeight, glm::vec3 direction);
+
+// The first point a ray from `point` (inside the pool) along `direction` (going down) meets: the
+// floor, or the lit wall of x or of z, whichever comes first.
+glm::vec3 firstPoolHit(const CausticNet& net, glm::vec3 point, glm::vec3 direction);
+
+// A point on the floor or on a lit wall as a point of the net, in metres: the floor's (x, z)
+// mirrored by the signs, a wall's height above the floor added beyond its bottom edge.
+glm::vec2 netPoint(const CausticNet& net, glm::vec3 poolPoint);
+// The same as a texture coordinate of the net's square, [0, 1]^2 over [-w, w + wallHeight]^2.
+glm::vec2 netTextureCoordinate(const CausticNet& net, glm::vec3 poolPoint);
+// The side of the net's square: 2w + wallHeight.
+float netSide(const CausticNet& net);
+
+// What the net's texture holds where light that would light flat water evenly lands on a surface
+// with this inward normal: its flux per area against the flux per horizontal area it had at the
+// surface, (n . -d) / -d.y for the refracted direction d: 1 on the floor, less on a wall the light
+// grazes. A caustic is the texture's value against this.
+float flatNetGathering(glm::vec3 normal, glm::vec3 direction);
+
 }  // namespace water

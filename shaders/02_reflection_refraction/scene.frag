@@ -8,9 +8,10 @@
 //       where the tile texture is read (chapter 06's textbook distortion moves it);
 //   vec3 shadingNormal(vec3 normal, vec3 worldPosition)        SCENE_SHADING_NORMAL
 //       the normal the light sees (chapter 06's textbook model bends it with the waves);
-//   vec3 sunLightAt(vec3 worldPosition, out vec3 toSun)        SCENE_SUN_LIGHT
-//       the sunlight that reaches the point and where it comes from (chapter 07: under water,
-//       the sun refracted through the waves);
+//   vec3 sunLightAt(vec3 worldPosition, vec3 normal, out vec3 toSun)   SCENE_SUN_LIGHT
+//       the sunlight that reaches the point with this normal, and where it comes from, so that
+//       times max(N.L, 0) it is what the point receives (chapter 07: under water, the sun
+//       refracted through the waves; chapter 08: the light the waves gathered there);
 //   vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 sunLight,
 //                   vec3 toSun)                                SCENE_EXTRA_LIGHT
 //       light added on top of the ADS terms (chapter 08: caustics);
@@ -34,7 +35,7 @@ vec3 shadingNormal(vec3 normal, vec3 worldPosition) {
 #endif
 
 #ifndef SCENE_SUN_LIGHT
-vec3 sunLightAt(vec3 worldPosition, out vec3 toSun) {
+vec3 sunLightAt(vec3 worldPosition, vec3 normal, out vec3 toSun) {
     toSun = sun.direction;
     return sun.color;
 }
@@ -57,7 +58,7 @@ void main() {
     vec3 toViewer = normalize(cameraPosition - worldPosition);
     vec3 albedo = textured ? texture(tiles, textureCoordinate(uv, worldPosition)).rgb : vec3(1.0);
     vec3 toSun;
-    vec3 sunLight = sunLightAt(worldPosition, toSun);
+    vec3 sunLight = sunLightAt(worldPosition, n, toSun);
     vec3 color = ambientTerm(sun.ambient, material.ambient * albedo)
                + diffuseTerm(sunLight, material.diffuse * albedo, n, toSun);
 #if !MATTE

@@ -32,6 +32,6 @@ out vec4 fragColor;
 // step may call another step that a chapter before it defines.
 vec2 textureCoordinate(vec2 uv, vec3 worldPosition);
 vec3 shadingNormal(vec3 normal, vec3 worldPosition);
-vec3 sunLightAt(vec3 worldPosition, out vec3 toSun);
+vec3 sunLightAt(vec3 worldPosition, vec3 normal, out vec3 toSun);
 vec3 extraLight(vec3 worldPosition, vec3 normal, vec3 diffuseColor, vec3 sunLight, vec3 toSun);
 vec3 alongView(vec3 color, vec3 worldPosition);

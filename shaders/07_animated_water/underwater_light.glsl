@@ -37,9 +37,24 @@ vec3 surfaceEntryPoint(vec3 point, vec3 refractedDirection, float surfaceHeight)
                                          downwardCosine(refractedDirection));
 }
 
-// (1 - F) exp(-sigma L) for unit sunlight at `depth` below the surface.
+// cos theta_t / cos theta_i: how much wider the beam is after it bent; 0 with the sun behind.
+float refractedBeamWidening(vec3 toSun, vec3 normal, float iorWater) {
+    float cosI = dot(toSun, normal);
+    if (cosI <= 0.0) {
+        return 0.0;
+    }
+    float cosT = -dot(refractedSunDirection(toSun, normal, iorWater), normal);
+    return cosT / cosI;
+}
+
+// (1 - F) / widening * exp(-sigma L) for unit sunlight at `depth` below the surface: the light
+// across the refracted beam (times N.L with the refracted direction: what a surface receives).
 vec3 underwaterSunLight(vec3 toSun, vec3 normal, float iorWater, float depth, vec3 sigma) {
+    float widening = refractedBeamWidening(toSun, normal, iorWater);
+    if (widening <= 0.0) {
+        return vec3(0.0);
+    }
     vec3 refracted = refractedSunDirection(toSun, normal, iorWater);
-    return sunTransmittance(toSun, normal, iorWater) *
+    return sunTransmittance(toSun, normal, iorWater) / widening *
            beerLambertTransmittance(sigma, waterPathLength(refracted, depth));
 }

@@ -62,3 +62,51 @@ float causticBrightness(float surfaceArea, float landedArea, float maxBrightness
     }
     return area / landed;
 }
+
+// The pool's net (chapters/08_caustics/caustics.hpp, CausticNet): the floor and the two walls the
+// light travels towards, unfolded into one square around the floor.
+struct CausticNet {
+    float halfWidth;   // w
+    float floorY;
+    float wallHeight;  // from the floor to the top of the walls
+    vec2 signs;        // the signs of the light's x and z travel
+};
+
+// The first point a ray from `point` along `direction` (down) meets: floor or lit wall.
+vec3 firstPoolHit(CausticNet net, vec3 point, vec3 direction) {
+    vec2 along = direction.xz * net.signs;
+    vec2 at = point.xz * net.signs;
+    float t = (net.floorY - point.y) / min(direction.y, -1e-6);
+    for (int axis = 0; axis < 2; ++axis) {
+        if (along[axis] > 1e-6) {
+            t = min(t, (net.halfWidth - at[axis]) / along[axis]);
+        }
+    }
+    return point + direction * max(t, 0.0);
+}
+
+// A point on the floor or on a lit wall as a point of the net, in metres.
+vec2 netPoint(CausticNet net, vec3 poolPoint) {
+    vec2 p = poolPoint.xz * net.signs;
+    float height = max(poolPoint.y - net.floorY, 0.0);
+    for (int axis = 0; axis < 2; ++axis) {
+        if (p[axis] >= net.halfWidth - 1e-4) {
+            p[axis] = net.halfWidth + height;
+        }
+    }
+    return p;
+}
+
+float netSide(CausticNet net) {
+    return 2.0 * net.halfWidth + net.wallHeight;
+}
+
+// [0, 1]^2 over the net's square.
+vec2 netTextureCoordinate(CausticNet net, vec3 poolPoint) {
+    return (netPoint(net, poolPoint) + net.halfWidth) / netSide(net);
+}
+
+// (n . -d) / -d.y: what the net holds where flat water's light lands on this surface.
+float flatNetGathering(vec3 normal, vec3 direction) {
+    return max(dot(normal, -direction), 0.0) / max(-direction.y, 1e-6);
+}

@@ -1,8 +1,9 @@
 #version 330 core
 // The photon caustics pass: each vertex of a grid over the water surface, lifted to the
 // surface's height, sends its sunlight along the ray refracted by the surface's normal there
-// down to the floor; the vertex lands where that ray meets the floor plane, drawn into a
-// texture that covers the floor. A cell that lands smaller than it was gathers light.
+// down to the floor; the vertex lands where that ray first meets the floor or a wall, drawn into
+// the net of the pool (the floor and the two walls the light goes towards, unfolded around the
+// floor: CausticNet in caustics.glsl). A cell that lands smaller than it was gathers light.
 layout(location = 0) in vec3 inPosition;
 
 #include "02_reflection_refraction/params.glsl"
@@ -11,7 +12,7 @@ layout(location = 0) in vec3 inPosition;
 #include "08_caustics/caustics.glsl"
 #include "08_caustics/params.glsl"
 
-uniform float floorY;
+uniform CausticNet net;
 uniform vec4 objects[3];  // the floating objects as spheres (centre, radius)
 
 out vec2 surfaceXZ;  // where on the surface this light came in (its cell's own area)
@@ -23,7 +24,7 @@ void main() {
     vec3 surface = vec3(xz.x, water.height + waves.height * (value - heightMean), xz.y);
     vec3 n = mapNormal(xz);
     vec3 down = refractedSunDirection(sun.direction, n, water.ior);
-    vec3 landed = projectToPlane(surface, down, floorY);
+    vec3 landed = firstPoolHit(net, surface, down);
 
     // In the light's way: a floating object the ray to the sun passes through, above or below
     // the surface (a sphere around each).
@@ -40,5 +41,5 @@ void main() {
         }
     }
     surfaceXZ = xz;
-    gl_Position = vec4(landed.xz / poolWidth * 2.0, 0.0, 1.0);
+    gl_Position = vec4(netTextureCoordinate(net, landed) * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
         // halves.
         const water::NoiseVolume random = water::randomVolume({256, 256, 256}, 42);
         const water::NoiseVolume turbulence = water::turbulenceVolume(random, 32);
-        std::vector<water::Wave> waves = water::seedWaves();
+        std::vector<water::Wave> waves = water::poolWaves();  // chapter 07's waves.preset
         for (water::Wave& w : waves) {
             w.timeFrequency = water::snapTimeFrequency(w.timeFrequency);
         }
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
                    (water::sampleVolumeLinear(heights, {x / 8.0f + 0.5f, z / 8.0f + 0.5f, slice}) -
                     mean);
         };
-        // The ball resting on that surface (chapters/07_animated_water/main.cpp).
+        // The ball resting on that surface (chapters/07_animated_water/floating_objects.cpp).
         const water::Hull hull{water::discHullSamples(0.3f, 6), 0.6f, 500.0f};
         const water::FloatPose pose = water::followSurface(hull, {-2.5f, 2.4f}, 0.0f, surface);
         const glm::vec3 centre = pose.position;

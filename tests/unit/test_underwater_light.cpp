@@ -32,6 +32,7 @@ TEST_CASE("the sun overhead goes straight down, less the reflected F0", "[underw
     CHECK(waterPathLength(d, 2.0f) == Approx(2.0f));
     // 2 m down: 0.9796268 * (exp(-0.68), exp(-0.113), exp(-0.01844))
     //         = (0.4962956, 0.8749543, 0.9617280)
+    CHECK(refractedBeamWidening(kUp, kUp, kIorWater) == Approx(1.0f));
     const glm::vec3 light = underwaterSunLight(kUp, kUp, kIorWater, 2.0f, clearWaterAbsorption());
     CHECK(light.r == Approx(0.4962956f).epsilon(1e-5));
     CHECK(light.g == Approx(0.8749543f).epsilon(1e-5));
@@ -50,12 +51,32 @@ TEST_CASE("the sun at 45 degrees is bent to 32.0 degrees from the vertical", "[u
     // Path to 3 m deep: 3 / 0.8477083 = 3.5389533, longer than the depth.
     const float path = waterPathLength(d, 3.0f);
     CHECK(path == Approx(3.5389533f).epsilon(1e-5));
-    // 0.9721016 * exp(-sigma * 3.5389533) = (0.2918431, 0.7959286, 0.9408947)
+    // The beam is cos t / cos i = 0.8477083 / 0.7071068 = 1.1988405 times wider across.
+    CHECK(refractedBeamWidening(sunAt(45.0f), kUp, kIorWater) == Approx(1.1988405f).epsilon(1e-5));
+    // 0.9721016 / 1.1988405 * exp(-sigma * 3.5389533) = (0.2434378, 0.6639153, 0.7848372)
     const glm::vec3 light =
         underwaterSunLight(sunAt(45.0f), kUp, kIorWater, 3.0f, clearWaterAbsorption());
-    CHECK(light.r == Approx(0.2918431f).epsilon(1e-4));
-    CHECK(light.g == Approx(0.7959286f).epsilon(1e-4));
-    CHECK(light.b == Approx(0.9408947f).epsilon(1e-4));
+    CHECK(light.r == Approx(0.2434378f).epsilon(1e-4));
+    CHECK(light.g == Approx(0.6639153f).epsilon(1e-4));
+    CHECK(light.b == Approx(0.7848372f).epsilon(1e-4));
+}
+
+TEST_CASE("under flat water a floor gets its dry light less what is reflected and absorbed",
+          "[underwater]") {
+    // A flat surface bends the beam but does not change its footprint on a horizontal floor:
+    // the floor's irradiance is (1 - F) exp(-sigma L) cos theta_i of the sun's, never more than
+    // the dry floor's cos theta_i. (Lit with the refracted N.L alone it was cos t / cos i, 1.2
+    // at 45 degrees and 1.35 for the pool's sun at 56.5 degrees, brighter than dry.)
+    const glm::vec3 noAbsorption(0.0f);
+    for (float elevation : {90.0f, 60.0f, 45.0f, 33.5f, 10.0f}) {
+        const glm::vec3 sun = sunAt(elevation);
+        const glm::vec3 down = refractedSunDirection(sun, kUp, kIorWater);
+        const float dry = glm::dot(kUp, sun);
+        const float wet =
+            underwaterSunLight(sun, kUp, kIorWater, 2.0f, noAbsorption).g * glm::dot(kUp, -down);
+        CHECK(wet == Approx(sunTransmittance(sun, kUp, kIorWater) * dry).epsilon(1e-5));
+        CHECK(wet <= dry);
+    }
 }
 
 TEST_CASE("a low sun: 30 degrees above the horizon, 40.5 degrees below the surface",

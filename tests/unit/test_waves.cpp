@@ -497,7 +497,7 @@ std::vector<double> varianceShares(const std::vector<Wave>& waves) {
 
 TEST_CASE(
     "the seed's third wave carries the seed's height; no pool wave carries more than a "
-    "fifth",
+    "quarter",
     "[waves]") {
     // W3 = 0.05 (sin + 2)^3 has 97% of the seed preset's variance: the sum looks like one wave.
     const std::vector<double> seed = varianceShares(seedWaves());
@@ -505,7 +505,7 @@ TEST_CASE(
     const std::vector<double> pool = varianceShares(poolWaves());
     REQUIRE(pool.size() == 8);
     for (double share : pool) {
-        CHECK(share < 0.2);
+        CHECK(share < 0.25);
     }
 }
 

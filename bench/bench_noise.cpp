@@ -1,6 +1,8 @@
-// Benchmark: the noise generator against the literal reference (one turbulenceAt call per
-// texel, single thread), in the same run, on the same random lattice. Exits 1 if they differ
-// by more than 1e-5 anywhere, or the half-float texture values by more than 2^-12.
+// Benchmark: the fast noise generator (chapters/03_noise/fast_noise.hpp) against the literal
+// reference (one turbulenceAt call per texel, single thread), in the same run, on the same random
+// lattice; the lesson's own code (noise.cpp) is timed beside them. Exits 1 if the fast values
+// differ from the reference by more than 1e-5 anywhere, or the half-float texture values by more
+// than 2^-12.
 //
 //   bench_noise [--size N] [--runs R]    (N a power of two in 16..256, default 256; R runs of
 //                                         each fresh-process measurement, default 7)
@@ -9,9 +11,9 @@
 // (this program again, with --child), so it includes allocating the memory and the kernel's
 // page faults on first touching it, as at a chapter's start-up. The median over R children
 // is reported. Two ways of making the volume are timed:
-//   streamed  RandomLattice + streamTurbulenceHalves: the halves a 3D texture needs, with no
-//             float volume in between (the driver's own copy of the texture is not in it:
-//             scripts/benchmark.sh measures whole start-ups);
+//   streamed  RandomLattice + streamTurbulenceHalves: the halves a 3D texture needs, made slab
+//             by slab, with no volume of floats or halves in between (the driver's own copy of
+//             the texture is not in it: scripts/benchmark.sh measures whole start-ups);
 //   stored    randomVolume + turbulenceVolume: both stages as 64 MiB float volumes.
 // Then the computation alone, with its storage reused, in this process.
 //
@@ -35,7 +37,8 @@
 #include <unistd.h>
 #endif
 
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
+#include "chapters/03_noise/half_float.hpp"
 #include "tests/noise_reference.hpp"
 
 namespace {
@@ -134,7 +137,7 @@ int runChild(const Options& o) {
         // What randomVolume, fillTurbulence and makeNoiseTexture do, without the GL calls.
         const water::NoiseVolume random = water::randomVolume(size, seed);
         const water::NoiseVolume turbulence = water::turbulenceVolume(random, zoom);
-        water::streamHalfSlices(
+        water::streamHalfSlabs(
             size,
             [&](int z, int, float*) {
                 return turbulence.values.data() + sliceHalves * static_cast<std::size_t>(z);
@@ -277,6 +280,21 @@ int runParent(const Options& o, const char* argv0) {
         std::printf("FAIL: the turbulence from a RandomLattice differs from a stored lattice\n");
         return 1;
     }
+
+    // The lesson's code as written (noise.cpp), slice by slice, single thread, one run.
+    const auto lessonStart = Clock::now();
+    float lessonDiff = 0.0f;
+    for (int z = 0; z < n; ++z) {
+        const std::vector<float> slice = water::turbulenceSlice(random, zoom, z);
+        for (std::size_t i = 0; i < slice.size(); ++i) {
+            const float v = fast.values[slice.size() * static_cast<std::size_t>(z) + i];
+            lessonDiff = std::max(lessonDiff, std::abs(slice[i] - v));
+        }
+    }
+    const double lesson = secondsSince(lessonStart);
+    std::printf(
+        "lesson (noise.cpp): %.3f s (turbulence, 1 thread, one run), max |fast - lesson| %.3g\n",
+        lesson, static_cast<double>(lessonDiff));
 
     // Literal reference, stages 1 to 4: one call per texel, single thread, one run.
     const auto start = Clock::now();

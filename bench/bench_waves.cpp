@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
 #include "chapters/04_sine_waves/waves.hpp"
 #include "tests/waves_reference.hpp"
 

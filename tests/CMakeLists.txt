@@ -8,9 +8,11 @@ add_executable(unit_tests
     unit/test_camera.cpp
     unit/test_caustics.cpp
     unit/test_cli.cpp
+    unit/test_fast_noise.cpp
     unit/test_floating.cpp
     unit/test_fog.cpp
     unit/test_frame_clock.cpp
+    unit/test_half_float.cpp
     unit/test_height_normals.cpp
     unit/test_height_windows.cpp
     unit/test_image.cpp
@@ -19,6 +21,7 @@ add_executable(unit_tests
     unit/test_lighting.cpp
     unit/test_mesh_data.cpp
     unit/test_noise.cpp
+    unit/test_nrrd.cpp
     unit/test_optics.cpp
     unit/test_params.cpp
     unit/test_plot.cpp

@@ -5,8 +5,8 @@
 //
 // Read with: docs/03_noise.md
 // Builds on: chapter 02 (the pool, its passes and its water: PoolWater).
-// New in this chapter: noise.cpp (the four stages, the fast generator), noise_texture.cpp,
-// noisy_water.cpp (the volume on the water, the panels), nrrd.cpp (--export-noise).
+// New in this chapter: noise.cpp (the four stages), fast_noise.cpp (the same values, fast),
+// noise_texture.cpp, noisy_water.cpp (the volume on the water, the panels), nrrd.cpp.
 
 #include "chapters/03_noise/noisy_water.hpp"
 

@@ -1,4 +1,4 @@
-// The noise volume's 3D texture: storage made once per size, filled with halves chunk by chunk.
+// The noise volume's 3D texture: storage made once per size, filled with halves slab by slab.
 #include "chapters/03_noise/noise_texture.hpp"
 
 #include <cstdint>
@@ -32,24 +32,22 @@ class HalfRowsUnpacked {
     GLint previous_ = 4;
 };
 
-// Hands each chunk of halves to the bound 3D texture. Runs on the calling thread (the one
-// with the GL context), which streamHalfSlices guarantees.
-HalfChunkConsumer uploadTo(NoiseSize size) {
+// Hands each slab of halves to the bound 3D texture. Runs on the calling thread (the one with
+// the GL context), which streamHalfSlabs guarantees.
+HalfSlabConsumer uploadTo(NoiseSize size) {
     return [size](int z0, int depth, const std::uint16_t* halves) {
         glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z0, size.width, size.height, depth, GL_RED,
                         GL_HALF_FLOAT, halves);
     };
 }
 
-// Converts the stored volume to halves chunk by chunk (on all threads) into the bound texture.
+// Converts the stored volume to halves slab by slab (on all threads) into the bound texture.
 void uploadVolume(const NoiseVolume& volume) {
-    const std::size_t sliceFloats =
-        static_cast<std::size_t>(volume.width) * static_cast<std::size_t>(volume.height);
     const HalfRowsUnpacked unpack;
-    streamHalfSlices(
+    streamHalfSlabs(
         volume.size(),
         [&](int z, int /*worker*/, float* /*scratch*/) {
-            return volume.values.data() + sliceFloats * static_cast<std::size_t>(z);
+            return volume.values.data() + sliceTexels(volume.size()) * static_cast<std::size_t>(z);
         },
         uploadTo(volume.size()));
 }
@@ -71,8 +69,7 @@ void NoiseTexture::prepare(NoiseSize size) {
         allocateStorage(texture_, size);
         size_ = size;
     } else {
-        // The same storage again: later builds cost a copy into it (about 2 ms for 256^3)
-        // instead of the first upload's page faults.
+        // The same storage again: a rebuild only copies into memory the driver already has.
         glBindTexture(GL_TEXTURE_3D, texture_.id());
     }
 }

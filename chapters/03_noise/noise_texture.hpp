@@ -7,7 +7,8 @@
 // to 8 bits on the way.
 #pragma once
 
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
+#include "chapters/03_noise/half_float.hpp"
 #include "common/gl/gl_objects.hpp"
 
 #include <vector>
@@ -24,12 +25,12 @@ class NoiseTexture {
   public:
     NoiseTexture();
 
-    // The turbulence of `random` at `zoom`, computed slice by slice on all threads while this
-    // thread uploads the slices already done (streamTurbulenceHalves). `finish`, if given,
-    // changes each slice of floats first, on the computing threads. Throws
-    // std::invalid_argument on a bad zoom, like fillTurbulence.
+    // The turbulence of `random` at `zoom`, made slab by slab on all threads while this thread
+    // uploads the slabs already done (streamTurbulenceHalves): no volume of floats or halves on
+    // the CPU. `finish`, if given, changes each slice of floats first, on the making threads.
+    // Throws std::invalid_argument on a bad zoom, like fillTurbulence.
     void build(const RandomLattice& random, int zoom, const SliceFinish& finish = {});
-    // A stored volume (any values), converted to halves slice by slice.
+    // A stored volume (any values), converted to halves slab by slab.
     void upload(const NoiseVolume& volume);
 
     NoiseSize size() const { return size_; }

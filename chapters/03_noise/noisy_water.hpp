@@ -7,7 +7,7 @@
 #pragma once
 
 #include "chapters/02_reflection_refraction/pool_water.hpp"
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
 #include "chapters/03_noise/noise_texture.hpp"
 #include "common/core/slices.hpp"
 #include "common/gl/mesh.hpp"

@@ -7,11 +7,13 @@
 // interpolated linearly, per axis (trilinear), and the texel indices wrap modulo the size, so
 // s and s + 1 give the same value and s = 0 lies halfway between texels W-1 and 0.
 // (A GPU computes the weights with limited precision, e.g. 8 bits on llvmpipe: see the
-// parity tests for how far apart the two are.)
+// parity tests for how far apart the two are.) The noise textures hold half floats: a twin that
+// must see exactly their values rounds through halfFromFloat first.
 #pragma once
 
 #include <glm/vec3.hpp>
 
+#include "chapters/03_noise/half_float.hpp"
 #include "chapters/03_noise/noise.hpp"
 
 namespace water {

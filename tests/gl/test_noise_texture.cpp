@@ -1,7 +1,7 @@
 // The noise volume as a 3D texture on the real driver: the texels are the volume's values as
 // half floats, slice for slice; a shader samples them within 2^-12 of the floats; the texture
 // repeats on every axis like the volume; a NoiseTexture rebuilds in place.
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
 #include "chapters/03_noise/noise_texture.hpp"
 #include "gl_context.hpp"
 
@@ -91,7 +91,7 @@ TEST_CASE("between texels the texture filters linearly", "[gl][noise]") {
 
 TEST_CASE("the texture's halves are the volume's, slice for slice", "[gl][noise]") {
     test::requireGlContext();
-    // 256 x 128 slices go up in chunks of 16: four chunks, each at its own depth.
+    // 256 x 128 slices go up in slabs of 4: sixteen slabs, each at its own depth.
     const NoiseSize size{256, 128, 64};
     const NoiseVolume volume = turbulenceVolume(size, 11, 16);
     const Texture texture = makeNoiseTexture(volume);

@@ -7,7 +7,8 @@
 // volumeThreePointNormal or volumeCentralNormal (METHOD threePoint|central) at that point, with
 // the chapter's step (1 texel) and height scale (waves.height 0.25 x normals.strength 4).
 // Exit 0 when every normal is within 1.5 degrees (8-bit colour is about 0.5 degree), 1 when not.
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
+#include "chapters/03_noise/half_float.hpp"
 #include "chapters/04_sine_waves/waves.hpp"
 #include "chapters/05_wave_normals/height_normals.hpp"
 #include "common/core/camera.hpp"

@@ -8,7 +8,7 @@
 // where in that column a camera ray first meets the ball and first meets the water before the
 // ball, and requires the ball's top row within 1 pixel and its change from ball to water within
 // 2 there.
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
 #include "chapters/03_noise/volume_sampler.hpp"
 #include "chapters/04_sine_waves/waves.hpp"
 #include "chapters/07_animated_water/floating.hpp"

@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "chapters/03_noise/noise.hpp"
+#include "chapters/03_noise/fast_noise.hpp"
 #include "chapters/04_sine_waves/waves.hpp"
 #include "chapters/05_wave_normals/height_normals.hpp"
 

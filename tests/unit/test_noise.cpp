@@ -1,29 +1,18 @@
-// Tests of the noise volume (chapters/03_noise/noise.hpp) and its NRRD output
-// (chapters/03_noise/nrrd.hpp), against values worked out by hand and against the literal
-// reference in tests/noise_reference.hpp; and of the streamed form (RandomLattice,
-// TurbulenceSlices, half floats, streamHalfSlices) against the stored one.
+// Tests of the noise lesson (chapters/03_noise/noise.hpp): each stage against values worked out
+// by hand and against the literal reference in tests/noise_reference.hpp. The fast generator is
+// tested against this lesson in test_fast_noise.cpp.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <limits>
-#include <map>
 #include <random>
 #include <stdexcept>
-#include <string>
-#include <thread>
 #include <vector>
 
 #include "chapters/03_noise/noise.hpp"
-#include "chapters/03_noise/nrrd.hpp"
 #include "tests/noise_reference.hpp"
 
-namespace fs = std::filesystem;
 using water::NoiseSize;
 using water::NoiseVolume;
 
@@ -70,28 +59,15 @@ int axisSize(const NoiseVolume& v, int axis) {
     return axis == 0 ? v.width : (axis == 1 ? v.height : v.depth);
 }
 
-// A directory of its own under the system temp dir, removed at the end.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::random_device rd;
-        path = fs::temp_directory_path() / ("water_noise_test_" + std::to_string(rd()));
-        fs::create_directories(path);
+// Stage 4 of the lesson as a whole volume, slice by slice.
+NoiseVolume lessonTurbulence(const NoiseVolume& r, int zoom) {
+    NoiseVolume t = r;
+    for (int z = 0; z < r.depth; ++z) {
+        const std::vector<float> slice = water::turbulenceSlice(r, zoom, z);
+        std::copy(slice.begin(), slice.end(),
+                  t.values.begin() + static_cast<std::ptrdiff_t>(slice.size()) * z);
     }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
-
-std::string fileBytes(const fs::path& p) {
-    std::string bytes(static_cast<std::size_t>(fs::file_size(p)), '\0');
-    std::ifstream in(p, std::ios::binary);
-    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    REQUIRE(in.gcount() == static_cast<std::streamsize>(bytes.size()));
-    return bytes;
+    return t;
 }
 
 }  // namespace
@@ -155,9 +131,9 @@ TEST_CASE("random: same seed same volume, other seed different", "[noise]") {
     CHECK(water::randomVolume(size, 7).values != water::randomVolume(size, 8).values);
     CHECK(water::randomVolume(size).values == water::randomVolume(size, 42).values);
 
-    const NoiseVolume a = water::turbulenceVolume(size, 7, 8);
-    const NoiseVolume b = water::turbulenceVolume(size, 7, 8);
-    const NoiseVolume c = water::turbulenceVolume(size, 8, 8);
+    const NoiseVolume a = lessonTurbulence(water::randomVolume(size, 7), 8);
+    const NoiseVolume b = lessonTurbulence(water::randomVolume(size, 7), 8);
+    const NoiseVolume c = lessonTurbulence(water::randomVolume(size, 8), 8);
     CHECK(a.values == b.values);
     CHECK(maxAbsDifference(a, c) > 0.01f);
 }
@@ -257,7 +233,7 @@ TEST_CASE("turbulence: a case worked out by hand", "[noise]") {
     //          y, z: neighbour of 0 is 15. smooth_1 = r[0,15,15] = 0.5
     //   T = (smooth_2 * 2 + smooth_1 * 1) / (2 * 2) = 1.5 / 4 = 0.375
     CHECK(water::reference::turbulenceAt(r, 1, 0, 0, 2) == 0.375);
-    const NoiseVolume t = water::turbulenceVolume(r, 2);
+    const NoiseVolume t = lessonTurbulence(r, 2);
     CHECK(t.at(1, 0, 0) == Approx(0.375f).margin(1e-7));
     // p = (0, 0, 0): s = 2 reads r[7,7,7] alone (frac 0, all neighbours wrap)
     // = 0.75, s = 1 reads r[15,15,15] = 0: T = (0.75 * 2 + 0) / 4 = 0.375 too.
@@ -271,7 +247,7 @@ TEST_CASE("turbulence: a case worked out by hand", "[noise]") {
     // A constant volume c: every smooth level is c, so T = c * (2Z - 1) / (2Z).
     for (int zoom : {1, 2, 4, 8, 16}) {
         CAPTURE(zoom);
-        const NoiseVolume flat = water::turbulenceVolume(filledVolume(16, 32, 16, 0.5f), zoom);
+        const NoiseVolume flat = lessonTurbulence(filledVolume(16, 32, 16, 0.5f), zoom);
         const float expected =
             0.5f * static_cast<float>(2 * zoom - 1) / static_cast<float>(2 * zoom);
         const auto [lo, hi] = std::minmax_element(flat.values.begin(), flat.values.end());
@@ -290,7 +266,7 @@ TEST_CASE("turbulence: the sum of the smooth levels", "[noise]") {
             sum[i] += static_cast<double>(level.values[i]) * s;
         }
     }
-    const NoiseVolume t = water::turbulenceVolume(r, zoom);
+    const NoiseVolume t = lessonTurbulence(r, zoom);
     double worst = 0.0;
     for (std::size_t i = 0; i < sum.size(); ++i) {
         worst = std::max(worst, std::abs(sum[i] / (2.0 * zoom) - static_cast<double>(t.values[i])));
@@ -298,7 +274,7 @@ TEST_CASE("turbulence: the sum of the smooth levels", "[noise]") {
     CHECK(worst <= 1e-5);
 }
 
-TEST_CASE("turbulence: fast generator equals the literal reference", "[noise]") {
+TEST_CASE("turbulence: the lesson equals the literal reference", "[noise]") {
     const std::vector<NoiseSize> sizes{
         {16, 16, 16}, {16, 32, 64}, {64, 16, 32}, {32, 64, 16}, {64, 64, 64}};
     for (const NoiseSize& size : sizes) {
@@ -306,74 +282,11 @@ TEST_CASE("turbulence: fast generator equals the literal reference", "[noise]") 
             const NoiseVolume r = water::randomVolume(size, seed);
             for (int zoom : {1, 2, 8, 16}) {
                 CAPTURE(size.width, size.height, size.depth, seed, zoom);
-                const NoiseVolume fast = water::turbulenceVolume(r, zoom);
+                const NoiseVolume lesson = lessonTurbulence(r, zoom);
                 const NoiseVolume ref = water::reference::turbulenceVolume(r, zoom);
-                CHECK(maxAbsDifference(fast, ref) <= 1e-5f);
+                CHECK(maxAbsDifference(lesson, ref) <= 1e-6f);
             }
         }
-    }
-}
-
-TEST_CASE("turbulence: the default 256^3, zoom 32, seed 42, sampled", "[noise]") {
-    const NoiseVolume r = water::randomVolume(NoiseSize{}, water::kDefaultNoiseSeed);
-    const NoiseVolume fast = water::turbulenceVolume(r, water::kDefaultNoiseZoom);
-    CHECK(fast.values == water::turbulenceVolume(NoiseSize{}).values);  // the convenience form
-    std::mt19937 pick(1);
-    double worst = 0.0;
-    for (int n = 0; n < 20000; ++n) {
-        const int x = static_cast<int>(pick() % 256u);
-        const int y = static_cast<int>(pick() % 256u);
-        const int z = static_cast<int>(pick() % 256u);
-        worst = std::max(worst, std::abs(water::reference::turbulenceAt(r, x, y, z, 32) -
-                                         static_cast<double>(fast.at(x, y, z))));
-    }
-    // The eight corners and faces of the volume too, where the wraps are.
-    for (int z : {0, 1, 254, 255}) {
-        for (int y : {0, 1, 254, 255}) {
-            for (int x = 0; x < 256; ++x) {
-                worst = std::max(worst, std::abs(water::reference::turbulenceAt(r, x, y, z, 32) -
-                                                 static_cast<double>(fast.at(x, y, z))));
-            }
-        }
-    }
-    CHECK(worst <= 1e-5);
-}
-
-TEST_CASE("turbulence: thread count does not change the result", "[noise]") {
-    const NoiseVolume r = water::randomVolume(NoiseSize{32, 16, 64}, 9);
-    const NoiseVolume one = water::turbulenceVolume(r, 8, 1);
-    for (int threads : {2, 3, 7, 64, 1000}) {
-        CAPTURE(threads);
-        CHECK(water::turbulenceVolume(r, 8, threads).values == one.values);
-    }
-    // Filling into an existing volume (reused or of another size) is the same.
-    NoiseVolume out = water::turbulenceVolume(r, 8);
-    water::fillTurbulence(r, 8, out);
-    CHECK(out.values == one.values);
-    NoiseVolume other = filledVolume(16, 16, 16, 0.25f);
-    water::fillTurbulence(r, 8, other, 2);
-    CHECK(other.width == 32);
-    CHECK(other.height == 16);
-    CHECK(other.depth == 64);
-    CHECK(other.values == one.values);
-    CHECK_THROWS_AS(water::fillTurbulence(out, 8, out), std::invalid_argument);
-}
-
-TEST_CASE("turbulence: all values from 0 up to but not including 1", "[noise]") {
-    for (int zoom : {1, 2, 8, 16}) {
-        for (std::uint32_t seed : {1u, 42u}) {
-            CAPTURE(zoom, seed);
-            const NoiseVolume t = water::turbulenceVolume(NoiseSize{16, 32, 64}, seed, zoom);
-            const auto [lo, hi] = std::minmax_element(t.values.begin(), t.values.end());
-            CHECK(*lo >= 0.0f);
-            CHECK(*hi < 1.0f);
-        }
-    }
-    // The largest possible random value everywhere: still below 1.
-    const float top = 16777215.0f / 16777216.0f;
-    for (int zoom : {1, 16}) {
-        const NoiseVolume t = water::turbulenceVolume(filledVolume(16, 16, 16, top), zoom);
-        CHECK(*std::max_element(t.values.begin(), t.values.end()) < 1.0f);
     }
 }
 
@@ -428,7 +341,7 @@ TEST_CASE("turbulence: tiles seamlessly across every face", "[noise]") {
         int zoom;
     };
     for (const Case& cs : {Case{{32, 16, 64}, 8}, Case{{64, 64, 64}, 16}, Case{{16, 32, 16}, 4}}) {
-        const NoiseVolume t = water::turbulenceVolume(cs.size, 42, cs.zoom);
+        const NoiseVolume t = lessonTurbulence(water::randomVolume(cs.size, 42), cs.zoom);
         for (int axis = 0; axis < 3; ++axis) {
             const float interior = maxInteriorStep(t, axis);
             for (int side = 0; side < 2; ++side) {
@@ -470,124 +383,17 @@ TEST_CASE("noise: invalid sizes and zooms throw", "[noise]") {
         CAPTURE(zoom);
         CHECK_THROWS_AS(water::blockVolume(r, zoom), std::invalid_argument);
         CHECK_THROWS_AS(water::smoothVolume(r, zoom), std::invalid_argument);
-        CHECK_THROWS_AS(water::turbulenceVolume(r, zoom), std::invalid_argument);
+        CHECK_THROWS_AS(water::turbulenceSlice(r, zoom, 0), std::invalid_argument);
     }
-    CHECK_THROWS_WITH(water::turbulenceVolume(r, 32), Contains("zoom 32") && Contains("16"));
-    CHECK_THROWS_AS(water::turbulenceVolume(NoiseSize{16, 16, 16}, 42, 32), std::invalid_argument);
-    CHECK_NOTHROW(water::turbulenceVolume(r, 16));
+    CHECK_THROWS_WITH(water::turbulenceSlice(r, 32, 0), Contains("zoom 32") && Contains("16"));
+    CHECK_NOTHROW(water::turbulenceSlice(r, 16, 63));
+    CHECK_THROWS_WITH(water::turbulenceSlice(r, 16, 64), Contains("slice 64"));
 
     NoiseVolume broken = r;
     broken.values.pop_back();
-    CHECK_THROWS_WITH(water::turbulenceVolume(broken, 4), Contains("expected 32768"));
+    CHECK_THROWS_WITH(water::turbulenceSlice(broken, 4, 0), Contains("expected 32768"));
     NoiseVolume empty;
     CHECK_THROWS_AS(water::smoothVolume(empty, 1), std::invalid_argument);
-}
-
-TEST_CASE("nrrd: written exactly, read back", "[noise]") {
-    TempDir dir;
-    const NoiseVolume t = water::turbulenceVolume(NoiseSize{16, 32, 64}, 42, 8);
-    const fs::path file = dir.path / "noise.nrrd";
-    water::writeNrrd(file.string(), t, 42, 8);
-
-    const std::string expectedHeader =
-        "NRRD0004\n"
-        "type: float\n"
-        "dimension: 3\n"
-        "sizes: 16 32 64\n"
-        "encoding: raw\n"
-        "endian: little\n"
-        "noise.seed:=42\n"
-        "noise.zoom:=8\n"
-        "\n";
-    const std::string bytes = fileBytes(file);
-    REQUIRE(bytes.size() == expectedHeader.size() + 4 * t.values.size());
-    CHECK(bytes.substr(0, expectedHeader.size()) == expectedHeader);
-
-    // The first float, byte by byte, least significant first.
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &t.values[0], 4);
-    for (std::size_t b = 0; b < 4; ++b) {
-        CHECK(static_cast<unsigned char>(bytes[expectedHeader.size() + b]) ==
-              ((bits >> (8 * b)) & 0xffu));
-    }
-
-    std::map<std::string, std::string> keys;
-    const NoiseVolume back = water::readNrrd(file.string(), &keys);
-    CHECK(back.width == 16);
-    CHECK(back.height == 32);
-    CHECK(back.depth == 64);
-    CHECK(back.values == t.values);
-    CHECK(keys == std::map<std::string, std::string>{{"noise.seed", "42"}, {"noise.zoom", "8"}});
-
-    // Overwriting an existing file works and leaves only that file behind.
-    const NoiseVolume t2 = water::turbulenceVolume(NoiseSize{16, 32, 64}, 43, 8);
-    water::writeNrrd(file.string(), t2, 43, 8);
-    CHECK(water::readNrrd(file.string()).values == t2.values);
-    CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
-}
-
-TEST_CASE("nrrd: failures throw and leave no file", "[noise]") {
-    using Catch::Matchers::Contains;
-    TempDir dir;
-    const NoiseVolume t = water::turbulenceVolume(NoiseSize{16, 16, 16}, 42, 4);
-
-    // A directory that does not exist.
-    const fs::path missing = dir.path / "no_such_dir" / "noise.nrrd";
-    CHECK_THROWS_WITH(water::writeNrrd(missing.string(), t, 42, 4),
-                      Contains(missing.string()) && Contains("No such file or directory"));
-    CHECK_FALSE(fs::exists(missing));
-    CHECK_FALSE(fs::exists(missing.parent_path()));
-
-    // The target is a directory: the temporary file is made, the rename fails,
-    // and the temporary file is removed again.
-    const fs::path isDir = dir.path / "taken";
-    fs::create_directories(isDir);
-    CHECK_THROWS_AS(water::writeNrrd(isDir.string(), t, 42, 4), std::runtime_error);
-    CHECK_THROWS_WITH(water::writeNrrd(isDir.string(), t, 42, 4), Contains(isDir.string()));
-    CHECK(fs::is_directory(isDir));
-    CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
-
-    // A volume whose values do not match its size is refused.
-    NoiseVolume broken = t;
-    broken.values.pop_back();
-    CHECK_THROWS_AS(water::writeNrrd((dir.path / "broken.nrrd").string(), broken, 42, 4),
-                    std::invalid_argument);
-    CHECK_FALSE(fs::exists(dir.path / "broken.nrrd"));
-}
-
-TEST_CASE("nrrd: reading rejects what it does not support", "[noise]") {
-    using Catch::Matchers::Contains;
-    TempDir dir;
-    auto write = [&](const std::string& name, const std::string& content) {
-        const fs::path p = dir.path / name;
-        std::ofstream(p, std::ios::binary) << content;
-        return p.string();
-    };
-    const std::string head =
-        "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 2\nencoding: raw\nendian: little\n\n";
-    const std::string eightBytes(8, '\0');
-
-    CHECK(water::readNrrd(write("ok.nrrd", head + eightBytes)).values ==
-          std::vector<float>{0.0f, 0.0f});
-    CHECK_THROWS_WITH(water::readNrrd((dir.path / "absent.nrrd").string()),
-                      Contains("absent.nrrd") && Contains("No such file"));
-    CHECK_THROWS_WITH(water::readNrrd(write("magic.nrrd", "P6\n1 1\n255\n\n")), Contains("magic"));
-    CHECK_THROWS_WITH(water::readNrrd(write("short.nrrd", head + std::string(7, '\0'))),
-                      Contains("bytes of data"));
-    CHECK_THROWS_WITH(water::readNrrd(write("long.nrrd", head + std::string(12, '\0'))),
-                      Contains("bytes of data"));
-    std::string typeUchar = head;
-    typeUchar.replace(typeUchar.find("float"), 5, "uchar");
-    CHECK_THROWS_WITH(water::readNrrd(write("uchar.nrrd", typeUchar + eightBytes)),
-                      Contains("uchar"));
-    std::string gzip = head;
-    gzip.replace(gzip.find("raw"), 3, "gzip");
-    CHECK_THROWS_WITH(water::readNrrd(write("gzip.nrrd", gzip + eightBytes)), Contains("gzip"));
-    std::string big = head;
-    big.replace(big.find("little"), 6, "big");
-    CHECK_THROWS_WITH(water::readNrrd(write("big.nrrd", big + eightBytes)), Contains("big"));
-    CHECK_THROWS_WITH(water::readNrrd(write("nohead.nrrd", "NRRD0004\ntype: float\n")),
-                      Contains("empty line"));
 }
 
 TEST_CASE("stage slices equal the slices of the stage volumes", "[noise]") {
@@ -609,358 +415,4 @@ TEST_CASE("stage slices equal the slices of the stage volumes", "[noise]") {
     CHECK_THROWS_AS(water::blockSlice(r, 4, 16), std::invalid_argument);
     CHECK_THROWS_AS(water::smoothSlice(r, 8, -1), std::invalid_argument);
     CHECK_THROWS_AS(water::smoothSlice(r, 3, 0), std::invalid_argument);
-}
-
-// ---- The streamed form -------------------------------------------------------------------
-
-TEST_CASE("Mt19937Blocks: the std::mt19937 sequence, in pieces and with skips", "[noise]") {
-    // Pieces of odd sizes and skips inside a block, to its end, across blocks and over
-    // several whole blocks (624 outputs each).
-    water::Mt19937Blocks blocks(42);
-    std::mt19937 gen(42);
-    const std::vector<std::size_t> pieces{1, 5, 618, 624, 1000, 3, 2500, 7};
-    const std::vector<std::size_t> skips{0, 2, 623, 1, 1248, 625, 0, 5000};
-    bool same = true;
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-        std::vector<float> got(pieces[i]);
-        blocks.fillUnitFloats(got.data(), got.size());
-        for (const float v : got) {
-            same = same && v == unitFromRaw(static_cast<std::uint32_t>(gen()));
-        }
-        blocks.discard(skips[i]);
-        gen.discard(skips[i]);
-    }
-    CHECK(same);
-    // A copy is a saved position: it continues exactly where the original would.
-    water::Mt19937Blocks saved = blocks;
-    float a = 0.0f, b = 0.0f;
-    blocks.fillUnitFloats(&a, 1);
-    saved.fillUnitFloats(&b, 1);
-    CHECK(a == b);
-    CHECK(a == unitFromRaw(static_cast<std::uint32_t>(gen())));
-}
-
-TEST_CASE("RandomLattice: draws the random volume's slices and keeps its corner", "[noise]") {
-    const NoiseSize size{32, 16, 64};
-    const NoiseVolume r = water::randomVolume(size, 5);
-    const water::RandomLattice lattice(size, 5);
-    CHECK(lattice.size().width == 32);
-    CHECK(lattice.size().depth == 64);
-    CHECK(lattice.seed() == 5u);
-    bool slices = true, corner = true;
-    for (int z = 0; z < size.depth; ++z) {
-        const std::vector<float> slice = lattice.slice(z);
-        REQUIRE(slice.size() == 32u * 16u);
-        for (int y = 0; y < size.height; ++y) {
-            for (int x = 0; x < size.width; ++x) {
-                slices = slices && slice[static_cast<std::size_t>(x + 32 * y)] == r.at(x, y, z);
-                if (x < 16 && y < 8 && z < 32) {
-                    corner = corner && lattice.corner(z)[x + 16 * y] == r.at(x, y, z);
-                }
-            }
-        }
-    }
-    CHECK(slices);
-    CHECK(corner);
-    // Rows of a slice: the first rows only, nothing written past them.
-    std::vector<float> rows(32 * 3 + 1, -1.0f);
-    lattice.drawRows(17, 3, rows.data());
-    CHECK(rows[0] == r.at(0, 0, 17));
-    CHECK(rows[32 * 3 - 1] == r.at(31, 2, 17));
-    CHECK(rows[32 * 3] == -1.0f);
-
-    CHECK_THROWS_AS(lattice.slice(64), std::invalid_argument);
-    CHECK_THROWS_AS(lattice.drawRows(-1, 1, rows.data()), std::invalid_argument);
-    CHECK_THROWS_AS(lattice.drawRows(0, 17, rows.data()), std::invalid_argument);
-    CHECK_THROWS_WITH(water::RandomLattice(NoiseSize{16, 24, 16}), Catch::Contains("height 24"));
-}
-
-TEST_CASE("RandomLattice: block and smooth slices equal the stored lattice's", "[noise]") {
-    const NoiseSize size{32, 16, 64};
-    const NoiseVolume r = water::randomVolume(size, 8);
-    const water::RandomLattice lattice(size, 8);
-    for (int zoom : {1, 2, 4, 16}) {
-        for (int z : {0, 1, 5, 31, 63}) {
-            CAPTURE(zoom, z);
-            CHECK(water::blockSlice(lattice, zoom, z) == water::blockSlice(r, zoom, z));
-            CHECK(water::smoothSlice(lattice, zoom, z) == water::smoothSlice(r, zoom, z));
-        }
-    }
-    CHECK_THROWS_AS(water::blockSlice(lattice, 3, 0), std::invalid_argument);
-    CHECK_THROWS_AS(water::smoothSlice(lattice, 4, 64), std::invalid_argument);
-}
-
-TEST_CASE("TurbulenceSlices: a RandomLattice gives the stored lattice's turbulence", "[noise]") {
-    for (const NoiseSize size : {NoiseSize{32, 16, 64}, NoiseSize{16, 64, 32}}) {
-        const NoiseVolume r = water::randomVolume(size, 42);
-        const water::RandomLattice lattice(size, 42);
-        for (int zoom : {1, 2, 8, 16}) {
-            CAPTURE(size.width, size.height, size.depth, zoom);
-            const NoiseVolume stored = water::turbulenceVolume(r, zoom);
-            CHECK(maxAbsDifference(stored, water::reference::turbulenceVolume(r, zoom)) <= 1e-5f);
-
-            NoiseVolume fromLattice;
-            water::fillTurbulence(lattice, zoom, fromLattice, 2);
-            CHECK(fromLattice.width == size.width);
-            CHECK(fromLattice.values == stored.values);  // bit for bit
-
-            // Slice by slice, in any order, with one workspace: still the same.
-            const water::TurbulenceSlices slices(lattice, zoom);
-            CHECK(slices.zoom() == zoom);
-            auto workspace = slices.workspace();
-            std::vector<float> slice(static_cast<std::size_t>(size.width * size.height));
-            bool same = true;
-            for (int z = size.depth - 1; z >= 0; z -= 3) {
-                slices.compute(z, slice.data(), workspace);
-                for (int y = 0; y < size.height; ++y) {
-                    for (int x = 0; x < size.width; ++x) {
-                        same = same && slice[static_cast<std::size_t>(x + size.width * y)] ==
-                                           stored.at(x, y, z);
-                    }
-                }
-            }
-            CHECK(same);
-        }
-    }
-    CHECK_THROWS_AS(water::TurbulenceSlices(water::RandomLattice(), 1), std::invalid_argument);
-    CHECK_THROWS_AS(water::TurbulenceSlices(water::RandomLattice(NoiseSize{16, 16, 16}), 32),
-                    std::invalid_argument);
-}
-
-TEST_CASE("half floats: values worked out by hand", "[noise]") {
-    using water::floatFromHalf;
-    using water::halfFromFloat;
-    // binary16: sign, 5 exponent bits (bias 15), 10 mantissa bits.
-    CHECK(halfFromFloat(0.0f) == 0x0000);
-    CHECK(halfFromFloat(-0.0f) == 0x8000);
-    CHECK(halfFromFloat(1.0f) == 0x3c00);      // exponent 15, mantissa 0
-    CHECK(halfFromFloat(0.5f) == 0x3800);      // exponent 14
-    CHECK(halfFromFloat(-2.0f) == 0xc000);     // sign, exponent 16
-    CHECK(halfFromFloat(65504.0f) == 0x7bff);  // the largest half: 2^15 * (2 - 2^-10)
-    // 0.1 = 1.6 * 2^-4: exponent 11, mantissa 0.6 * 1024 = 614.4 -> 614 = 0x266.
-    CHECK(halfFromFloat(0.1f) == 0x2e66);
-    // 1/3 = 1.333.. * 2^-2: exponent 13, mantissa 341.33 -> 341 = 0x155.
-    CHECK(halfFromFloat(1.0f / 3.0f) == 0x3555);
-    // Ties go to the even mantissa: 1 + 2^-11 lies halfway between 1 (0x3c00) and
-    // 1 + 2^-10 (0x3c01); 1 + 3 * 2^-11 halfway between 0x3c01 and 0x3c02. Above 2048 the
-    // step is 2: 2049 -> 2048 (0x6800), 2051 -> 2052 (0x6802).
-    CHECK(halfFromFloat(1.0f + 0x1p-11f) == 0x3c00);
-    CHECK(halfFromFloat(1.0f + 3.0f * 0x1p-11f) == 0x3c02);
-    CHECK(halfFromFloat(2049.0f) == 0x6800);
-    CHECK(halfFromFloat(2051.0f) == 0x6802);
-    // Just below a tie rounds down, just above rounds up.
-    CHECK(halfFromFloat(std::nextafter(1.0f + 3.0f * 0x1p-11f, 0.0f)) == 0x3c01);
-    CHECK(halfFromFloat(std::nextafter(1.0f + 0x1p-11f, 2.0f)) == 0x3c01);
-    // Subnormals count units of 2^-24; 2^-14 is the smallest normal.
-    CHECK(halfFromFloat(0x1p-14f) == 0x0400);
-    CHECK(halfFromFloat(0x1p-24f) == 0x0001);
-    CHECK(halfFromFloat(1023.0f * 0x1p-24f) == 0x03ff);
-    CHECK(halfFromFloat(0x1p-25f) == 0x0000);         // half a unit: tie, to even (0)
-    CHECK(halfFromFloat(3.0f * 0x1p-25f) == 0x0002);  // 1.5 units: tie, to even (2)
-    CHECK(halfFromFloat(-0x1p-24f) == 0x8001);
-    CHECK(halfFromFloat(std::nextafter(0x1p-14f, 0.0f)) == 0x0400);  // rounds up to normal
-    // Beyond the range: 65520 is halfway to 65536, and rounds (to even) to infinity.
-    CHECK(halfFromFloat(65519.0f) == 0x7bff);
-    CHECK(halfFromFloat(65520.0f) == 0x7c00);
-    CHECK(halfFromFloat(1e10f) == 0x7c00);
-    CHECK(halfFromFloat(std::numeric_limits<float>::infinity()) == 0x7c00);
-    CHECK(halfFromFloat(-std::numeric_limits<float>::infinity()) == 0xfc00);
-    CHECK(halfFromFloat(std::numeric_limits<float>::quiet_NaN()) == 0x7e00);
-
-    CHECK(floatFromHalf(0x3c00) == 1.0f);
-    CHECK(floatFromHalf(0xc000) == -2.0f);
-    CHECK(floatFromHalf(0x3555) == 0.333251953125f);  // (1 + 341/1024) / 4
-    CHECK(floatFromHalf(0x7bff) == 65504.0f);
-    CHECK(floatFromHalf(0x0001) == 0x1p-24f);
-    CHECK(floatFromHalf(0x03ff) == 1023.0f * 0x1p-24f);
-    CHECK(std::signbit(floatFromHalf(0x8000)));
-    CHECK(floatFromHalf(0x7c00) == std::numeric_limits<float>::infinity());
-    CHECK(floatFromHalf(0xfc00) == -std::numeric_limits<float>::infinity());
-    CHECK(std::isnan(floatFromHalf(0x7e00)));
-}
-
-TEST_CASE("half floats: every half survives the round trip", "[noise]") {
-    bool same = true;
-    for (std::uint32_t h = 0; h <= 0xffffu; ++h) {
-        const auto half = static_cast<std::uint16_t>(h);
-        const bool nan = (h & 0x7c00u) == 0x7c00u && (h & 0x3ffu) != 0;
-        if (nan) {
-            same = same && std::isnan(water::floatFromHalf(half));
-        } else {
-            same = same && water::halfFromFloat(water::floatFromHalf(half)) == half;
-        }
-    }
-    CHECK(same);
-}
-
-TEST_CASE("half floats: noise values move by at most 2^-12, relatively 2^-11", "[noise]") {
-    // In [2^-1, 1) the halves are 2^-11 apart, so the nearest is at most 2^-12 away; each
-    // octave below halves both. Every float in [0, 1) with a step of 2^-20, and a volume.
-    double worst = 0.0, worstRelative = 0.0;
-    auto measure = [&](float v) {
-        const float back = water::floatFromHalf(water::halfFromFloat(v));
-        const double error = std::abs(static_cast<double>(back) - static_cast<double>(v));
-        worst = std::max(worst, error);
-        if (v >= 0x1p-14f) {
-            worstRelative = std::max(worstRelative, error / static_cast<double>(v));
-        }
-    };
-    for (int i = 0; i < (1 << 20); ++i) {
-        measure(static_cast<float>(i) * 0x1p-20f);
-    }
-    for (const float v : water::turbulenceVolume(NoiseSize{64, 64, 64}, 42, 16).values) {
-        measure(v);
-    }
-    CHECK(worst <= 0x1p-12);
-    CHECK(worst > 0x1p-13);  // the bound is reached, nearly: it is the right bound
-    CHECK(worstRelative <= 0x1p-11);
-}
-
-TEST_CASE("streamHalfSlices: every slice once, in chunks, consumed on the calling thread",
-          "[noise]") {
-    // 256 x 128 slices are 64 KiB of halves: 16 to a chunk of 1 MiB, 4 chunks for depth 64.
-    const NoiseSize size{256, 128, 64};
-    const std::size_t sliceFloats = 256u * 128u;
-    for (int threads : {1, 2, 5}) {
-        CAPTURE(threads);
-        std::vector<int> seen(64, 0);
-        std::vector<int> chunkStarts;
-        bool onCaller = true, valuesRight = true;
-        const std::thread::id caller = std::this_thread::get_id();
-        water::streamHalfSlices(
-            size,
-            [&](int z, int worker, float* scratch) {
-                (void)worker;
-                for (std::size_t i = 0; i < sliceFloats; ++i) {
-                    scratch[i] = static_cast<float>(z) + static_cast<float>(i % 4) * 0.25f;
-                }
-                return static_cast<const float*>(scratch);
-            },
-            [&](int z0, int depth, const std::uint16_t* halves) {
-                onCaller = onCaller && std::this_thread::get_id() == caller;
-                chunkStarts.push_back(z0);
-                for (int dz = 0; dz < depth; ++dz) {
-                    ++seen[static_cast<std::size_t>(z0 + dz)];
-                    for (std::size_t i = 0; i < sliceFloats; i += 97) {
-                        const float expected =
-                            static_cast<float>(z0 + dz) + static_cast<float>(i % 4) * 0.25f;
-                        valuesRight =
-                            valuesRight && halves[static_cast<std::size_t>(dz) * sliceFloats + i] ==
-                                               water::halfFromFloat(expected);
-                    }
-                }
-            },
-            threads);
-        CHECK(onCaller);
-        CHECK(valuesRight);
-        CHECK(chunkStarts == std::vector<int>{0, 16, 32, 48});
-        CHECK(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
-    }
-}
-
-TEST_CASE("streamHalfSlices: values outside the normal halves convert correctly too", "[noise]") {
-    // One such value sends the whole slice down the slow path; the others must not suffer.
-    const NoiseSize size{16, 16, 16};
-    const std::vector<float> specials{0.0f,
-                                      -0.0f,
-                                      1e-6f,
-                                      0x1p-25f,
-                                      3.0f * 0x1p-25f,
-                                      65520.0f,
-                                      -1e10f,
-                                      std::numeric_limits<float>::quiet_NaN()};
-    std::vector<std::uint16_t> got(16 * 16 * 16);
-    water::streamHalfSlices(
-        size,
-        [&](int z, int, float* scratch) {
-            for (std::size_t i = 0; i < 256; ++i) {
-                scratch[i] = z == 3 && i < specials.size() ? specials[i]
-                                                           : 0.5f + static_cast<float>(i) / 512.0f;
-            }
-            return static_cast<const float*>(scratch);
-        },
-        [&](int z0, int depth, const std::uint16_t* halves) {
-            std::copy(halves, halves + depth * 256, got.begin() + z0 * 256);
-        },
-        2);
-    for (std::size_t i = 0; i < specials.size(); ++i) {
-        CAPTURE(i);
-        CHECK(got[3 * 256 + i] == water::halfFromFloat(specials[i]));
-    }
-    CHECK(got[3 * 256 + 8] == water::halfFromFloat(0.5f + 8.0f / 512.0f));
-    CHECK(got[4 * 256 + 1] == water::halfFromFloat(0.5f + 1.0f / 512.0f));
-}
-
-TEST_CASE("streamHalfSlices: an exception in a producer or the consumer reaches the caller",
-          "[noise]") {
-    const NoiseSize size{16, 16, 64};
-    auto fine = [](int, int, float* scratch) {
-        std::fill(scratch, scratch + 256, 0.5f);
-        return static_cast<const float*>(scratch);
-    };
-    auto ignore = [](int, int, const std::uint16_t*) {};
-    CHECK_THROWS_WITH(water::streamHalfSlices(
-                          size,
-                          [&](int z, int w, float* scratch) {
-                              if (z == 37) {
-                                  throw std::runtime_error("slice 37 failed");
-                              }
-                              return fine(z, w, scratch);
-                          },
-                          ignore, 2),
-                      "slice 37 failed");
-    CHECK_THROWS_WITH(
-        water::streamHalfSlices(
-            size, fine,
-            [](int, int, const std::uint16_t*) { throw std::runtime_error("upload failed"); }, 2),
-        "upload failed");
-}
-
-TEST_CASE("streamTurbulenceHalves: the turbulence's halves, finished on request", "[noise]") {
-    const NoiseSize size{256, 128, 32};  // two chunks
-    const water::RandomLattice lattice(size, 3);
-    const NoiseVolume stored = water::turbulenceVolume(water::randomVolume(size, 3), 8);
-    const std::size_t sliceFloats = 256u * 128u;
-    std::vector<std::uint16_t> got(stored.values.size());
-    auto keep = [&](int z0, int depth, const std::uint16_t* halves) {
-        std::copy(
-            halves, halves + static_cast<std::size_t>(depth) * sliceFloats,
-            got.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(z0) * sliceFloats));
-    };
-    water::streamTurbulenceHalves(water::TurbulenceSlices(lattice, 8), keep);
-    bool same = true;
-    for (std::size_t i = 0; i < got.size(); ++i) {
-        same = same && got[i] == water::halfFromFloat(stored.values[i]);
-    }
-    CHECK(same);
-
-    // A finishing step sees each slice's floats before they become halves.
-    water::streamTurbulenceHalves(
-        water::TurbulenceSlices(lattice, 8), keep,
-        [&](int z, float* slice) {
-            for (std::size_t i = 0; i < sliceFloats; ++i) {
-                slice[i] = 0.5f * slice[i] + static_cast<float>(z) / 64.0f;
-            }
-        },
-        3);
-    same = true;
-    for (std::size_t i = 0; i < got.size(); i += 13) {
-        const float z = static_cast<float>(i / sliceFloats);
-        same = same && got[i] == water::halfFromFloat(0.5f * stored.values[i] + z / 64.0f);
-    }
-    CHECK(same);
-}
-
-TEST_CASE("LargeArray: large ones start on a 2 MiB boundary, and move", "[noise]") {
-    water::LargeArray<float> big(std::size_t{3} << 20);  // 12 MiB
-    REQUIRE(big.size() == std::size_t{3} << 20);
-    CHECK(reinterpret_cast<std::uintptr_t>(big.data()) % (std::size_t{2} << 20) == 0);
-    big[big.size() - 1] = 7.0f;  // the last element is there
-    water::LargeArray<std::uint16_t> small(10);
-    small[9] = 3;
-    CHECK(small[9] == 3);
-    water::LargeArray<float> moved = std::move(big);
-    CHECK(moved.size() == std::size_t{3} << 20);
-    CHECK(moved[moved.size() - 1] == 7.0f);
-    CHECK(water::LargeArray<float>().data() == nullptr);
 }

@@ -35,7 +35,8 @@ add_executable(unit_tests
     unit/test_water_math.cpp
     unit/test_wave_plot.cpp
     unit/test_wave_settings.cpp
-    unit/test_waves.cpp)
+    unit/test_waves.cpp
+    nrrd_reader.cpp)
 target_link_libraries(unit_tests PRIVATE lesson08_math Catch2::Catch2 water_warnings)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 

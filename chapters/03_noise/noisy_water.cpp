@@ -97,10 +97,11 @@ void NoisyWater::exportNoise(const std::string& path) const {
     if (path.empty()) {
         return;
     }
-    // The export is floats: the turbulence once more, into a volume only for this.
-    NoiseVolume turbulence;
-    fillTurbulence(random_, zoom(), turbulence);
-    writeNrrd(path, turbulence, static_cast<std::uint32_t>(noise_.seed), zoom());
+    // The export is floats: the turbulence once more, one slice at a time into the file.
+    const TurbulenceSlices turbulence(random_, zoom());
+    TurbulenceSlices::Workspace workspace = turbulence.workspace();
+    writeNrrd(path, turbulence.size(), static_cast<std::uint32_t>(noise_.seed), zoom(),
+              [&](int z, float* slice) { turbulence.compute(z, slice, workspace); });
     std::printf("wrote %s (%dx%dx%d floats, seed %d, zoom %d)\n", path.c_str(), noise_.size,
                 noise_.size, noise_.size, noise_.seed, zoom());
 }

@@ -1,6 +1,5 @@
-// Writing the noise volume as NRRD (http://teem.sourceforge.net/nrrd/format.html),
-// readable by e.g. ParaView, 3D Slicer and teem's unu, and reading that same
-// subset back (for the tests).
+// Writing the noise volume as NRRD (http://teem.sourceforge.net/nrrd/format.html), readable by
+// e.g. ParaView, 3D Slicer and teem's unu. (The tests read it back: tests/nrrd_reader.hpp.)
 //
 // The file is exactly:
 //
@@ -17,23 +16,23 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
+#include <functional>
 #include <string>
 
 #include "chapters/03_noise/noise.hpp"
 
 namespace water {
 
-// Writes `volume` to `path` through a temporary file beside it that is renamed
-// into place, so a failure never leaves a half-written file at `path` (nor the
-// temporary). Throws std::runtime_error naming the path and the reason, and
-// std::invalid_argument if volume.values does not match its size.
-void writeNrrd(const std::string& path, const NoiseVolume& volume, std::uint32_t seed, int zoom);
+// Writes z slice z of the volume (width * height floats, x fastest) to `slice`.
+using NrrdSliceSource = std::function<void(int z, float* slice)>;
 
-// Reads a file in the subset above (any positive sizes; '#' comment lines and
-// any key:=value lines are allowed). The key/value pairs go to *keyValues when
-// given. Throws std::runtime_error with the path and what is wrong otherwise.
-NoiseVolume readNrrd(const std::string& path,
-                     std::map<std::string, std::string>* keyValues = nullptr);
+// Writes the volume of `size`, one z slice at a time from `source`, to `path` through a
+// temporary file beside it that is renamed into place, so a failure never leaves a half-written
+// file at `path` (nor the temporary). Throws std::runtime_error naming the path and the reason,
+// std::invalid_argument on a size that is not positive, and whatever `source` throws.
+void writeNrrd(const std::string& path, NoiseSize size, std::uint32_t seed, int zoom,
+               const NrrdSliceSource& source);
+// The same for a stored volume; std::invalid_argument if its values do not match its size.
+void writeNrrd(const std::string& path, const NoiseVolume& volume, std::uint32_t seed, int zoom);
 
 }  // namespace water

@@ -1,7 +1,8 @@
-// Tests of the NRRD output and its reader (chapters/03_noise/nrrd.hpp):
+// Tests of the NRRD output (chapters/03_noise/nrrd.hpp), read back with tests/nrrd_reader.hpp:
 // the header byte for byte, the data, failures that leave no file, and files the reader refuses.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -15,11 +16,12 @@
 
 #include "chapters/03_noise/fast_noise.hpp"
 #include "chapters/03_noise/nrrd.hpp"
+#include "tests/nrrd_reader.hpp"
 
 namespace fs = std::filesystem;
 using water::NoiseSize;
 using water::NoiseVolume;
-using water::readNrrd;
+using water::test::readNrrd;
 
 namespace {
 
@@ -152,4 +154,35 @@ TEST_CASE("nrrd: reading rejects what it does not support", "[noise]") {
     CHECK_THROWS_WITH(readNrrd(write("big.nrrd", big + eightBytes)), Contains("big"));
     CHECK_THROWS_WITH(readNrrd(write("nohead.nrrd", "NRRD0004\ntype: float\n")),
                       Contains("empty line"));
+}
+
+TEST_CASE("nrrd: written slice by slice, as from a stored volume", "[noise]") {
+    using Catch::Matchers::Contains;
+    TempDir dir;
+    const water::RandomLattice lattice(NoiseSize{16, 32, 64}, 42);
+    NoiseVolume stored;
+    water::fillTurbulence(lattice, 8, stored);
+    const water::TurbulenceSlices slices(lattice, 8);
+    auto workspace = slices.workspace();
+    const fs::path streamed = dir.path / "streamed.nrrd";
+    water::writeNrrd(streamed.string(), slices.size(), 42, 8,
+                     [&](int z, float* slice) { slices.compute(z, slice, workspace); });
+    const fs::path whole = dir.path / "whole.nrrd";
+    water::writeNrrd(whole.string(), stored, 42, 8);
+    CHECK(fileBytes(streamed) == fileBytes(whole));
+
+    // A slice that cannot be made: the error reaches the caller, and no file is left.
+    const fs::path failed = dir.path / "failed.nrrd";
+    CHECK_THROWS_WITH(water::writeNrrd(failed.string(), NoiseSize{16, 16, 16}, 1, 1,
+                                       [](int z, float* slice) {
+                                           if (z == 9) {
+                                               throw std::runtime_error("slice 9 failed");
+                                           }
+                                           std::fill(slice, slice + 256, 0.5f);
+                                       }),
+                      "slice 9 failed");
+    CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 2);
+    CHECK_THROWS_AS(
+        water::writeNrrd(failed.string(), NoiseSize{0, 16, 16}, 1, 1, [](int, float*) {}),
+        std::invalid_argument);
 }

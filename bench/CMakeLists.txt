@@ -1,7 +1,8 @@
 # Benchmarks: measured speed, reported as ratios against a reference timed in the same run.
 
 # The noise volume: the literal reference (tests/noise_reference.hpp) against the fast
-# generator in chapters/03_noise/noise.cpp. Built at -O2, the optimisation level of the SPEC's figures.
+# generator in chapters/03_noise/fast_noise.hpp (and the lesson, noise.cpp). Built at -O2, the
+# optimisation level of the SPEC's figures.
 add_executable(bench_noise bench_noise.cpp)
 target_link_libraries(bench_noise PRIVATE lesson03_math water_warnings)
 target_compile_options(bench_noise PRIVATE -O2)

@@ -219,22 +219,19 @@ double bestOf(int runs, const Work& work) {
     return best;
 }
 
-int runParent(const Options& o, const char* argv0) {
-    const int n = o.size;
-    const water::NoiseSize size{n, n, n};
-    const int zoom = std::min(water::kDefaultNoiseZoom, n);
-    const std::uint32_t seed = water::kDefaultNoiseSeed;
+struct Setting {
+    water::NoiseSize size;
+    int zoom;
+    std::uint32_t seed;
+    int runs;
+};
 
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE__)
-    std::printf("warning: built without optimisation; build with -O2 for meaningful timings\n");
-#endif
-    std::printf("noise benchmark: %d^3, zoom %d, seed %u, %u hardware threads\n", n, zoom,
-                static_cast<unsigned>(seed), std::thread::hardware_concurrency());
-
-    // What a chapter pays, each in a fresh process.
+// What a chapter pays, each way in a fresh process. False if the two ways differ.
+bool measureFreshProcesses(const Options& o, const char* argv0, ChildResult& streamed,
+                           ChildResult& stored) {
     const std::string self = selfPath(argv0);
-    const ChildResult streamed = medianOfChildren(self, "streamed", o);
-    const ChildResult stored = medianOfChildren(self, "stored", o);
+    streamed = medianOfChildren(self, "streamed", o);
+    stored = medianOfChildren(self, "stored", o);
     std::printf("fresh process, median of %d (allocation and first touch included):\n", o.runs);
     std::printf(
         "  streamed (lattice + halves): %6.1f ms (CPU %6.1f ms), %5ld page faults, "
@@ -247,59 +244,69 @@ int runParent(const Options& o, const char* argv0) {
     if (std::abs(streamed.mean - stored.mean) > 1e-9 * stored.mean) {
         std::printf("FAIL: the streamed and stored halves differ (means %.6f, %.6f)\n",
                     streamed.mean, stored.mean);
-        return 1;
+        return false;
     }
+    return true;
+}
 
-    // The computation alone, storage reused.
-    const water::NoiseVolume random = water::randomVolume(size, seed);
-    water::NoiseVolume fast;
-    water::fillTurbulence(random, zoom, fast);
-    const double reusedStored = bestOf(o.runs, [&] { water::fillTurbulence(random, zoom, fast); });
-    const water::RandomLattice lattice(size, seed);
-    const water::TurbulenceSlices slices(lattice, zoom);
-    const double reusedStreamed = bestOf(o.runs, [&] {
+// The computation alone, storage reused; `fast` gets the turbulence. False if the ways differ.
+bool measureInProcess(const Setting& t, const water::NoiseVolume& random,
+                      water::NoiseVolume& fast) {
+    water::fillTurbulence(random, t.zoom, fast);
+    const double reusedStored =
+        bestOf(t.runs, [&] { water::fillTurbulence(random, t.zoom, fast); });
+    const water::RandomLattice lattice(t.size, t.seed);
+    const water::TurbulenceSlices slices(lattice, t.zoom);
+    const double reusedStreamed = bestOf(t.runs, [&] {
         water::streamTurbulenceHalves(slices, [](int, int, const std::uint16_t*) {});
     });
-    const double latticeOnly = bestOf(o.runs, [&] { water::RandomLattice again(size, seed); });
-    std::printf("this process, storage reused, best of %d:\n", o.runs);
+    const double latticeOnly = bestOf(t.runs, [&] { water::RandomLattice again(t.size, t.seed); });
+    std::printf("this process, storage reused, best of %d:\n", t.runs);
     std::printf("  turbulence from a stored lattice: %6.2f ms (all threads)\n", reusedStored * 1e3);
     std::printf(
         "  streamed halves from a lattice:   %6.2f ms (all threads; the lattice itself "
         "%.2f ms more)\n",
         reusedStreamed * 1e3, latticeOnly * 1e3);
     water::NoiseVolume one;
-    const double oneThread = bestOf(3, [&] { water::fillTurbulence(random, zoom, one, 1); });
+    const double oneThread = bestOf(3, [&] { water::fillTurbulence(random, t.zoom, one, 1); });
     std::printf("  turbulence, 1 thread:             %6.2f ms\n", oneThread * 1e3);
     if (one.values != fast.values) {
         std::printf("FAIL: single-threaded result differs from multi-threaded\n");
-        return 1;
+        return false;
     }
     water::NoiseVolume fromLattice;
-    water::fillTurbulence(lattice, zoom, fromLattice);
+    water::fillTurbulence(lattice, t.zoom, fromLattice);
     if (fromLattice.values != fast.values) {
         std::printf("FAIL: the turbulence from a RandomLattice differs from a stored lattice\n");
-        return 1;
+        return false;
     }
+    return true;
+}
 
-    // The lesson's code as written (noise.cpp), slice by slice, single thread, one run.
-    const auto lessonStart = Clock::now();
-    float lessonDiff = 0.0f;
-    for (int z = 0; z < n; ++z) {
-        const std::vector<float> slice = water::turbulenceSlice(random, zoom, z);
+// The lesson's code as written (noise.cpp), slice by slice, single thread, one run.
+void measureLesson(const Setting& t, const water::NoiseVolume& random,
+                   const water::NoiseVolume& fast) {
+    const auto start = Clock::now();
+    float worst = 0.0f;
+    for (int z = 0; z < t.size.depth; ++z) {
+        const std::vector<float> slice = water::turbulenceSlice(random, t.zoom, z);
         for (std::size_t i = 0; i < slice.size(); ++i) {
             const float v = fast.values[slice.size() * static_cast<std::size_t>(z) + i];
-            lessonDiff = std::max(lessonDiff, std::abs(slice[i] - v));
+            worst = std::max(worst, std::abs(slice[i] - v));
         }
     }
-    const double lesson = secondsSince(lessonStart);
     std::printf(
         "lesson (noise.cpp): %.3f s (turbulence, 1 thread, one run), max |fast - lesson| %.3g\n",
-        lesson, static_cast<double>(lessonDiff));
+        secondsSince(start), static_cast<double>(worst));
+}
 
-    // Literal reference, stages 1 to 4: one call per texel, single thread, one run.
+// The literal reference, stages 1 to 4: one call per texel, single thread, one run. Returns its
+// time, or a negative number if the fast values are not within 1e-5 of it (or their halves not
+// within 2^-12).
+double measureReference(const Setting& t, const water::NoiseVolume& fast) {
     const auto start = Clock::now();
-    const water::NoiseVolume refRandom = water::reference::randomVolume(size, seed);
-    const water::NoiseVolume ref = water::reference::turbulenceVolume(refRandom, zoom);
+    const water::NoiseVolume refRandom = water::reference::randomVolume(t.size, t.seed);
+    const water::NoiseVolume ref = water::reference::turbulenceVolume(refRandom, t.zoom);
     const double reference = secondsSince(start);
     std::printf("reference:        %.3f s (random and turbulence, 1 thread, one run)\n", reference);
 
@@ -323,10 +330,37 @@ int runParent(const Options& o, const char* argv0) {
         maxHalfError, maxHalfRelative, 1.0 / 255.0);
     if (!(maxDiff <= 1e-5)) {
         std::printf("FAIL: max difference %.3g exceeds 1e-5\n", maxDiff);
-        return 1;
+        return -1.0;
     }
     if (!(maxHalfError <= 0x1p-12)) {
         std::printf("FAIL: half-float error %.3g exceeds 2^-12\n", maxHalfError);
+        return -1.0;
+    }
+    return reference;
+}
+
+int runParent(const Options& o, const char* argv0) {
+    const int n = o.size;
+    const Setting t{
+        {n, n, n}, std::min(water::kDefaultNoiseZoom, n), water::kDefaultNoiseSeed, o.runs};
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE__)
+    std::printf("warning: built without optimisation; build with -O2 for meaningful timings\n");
+#endif
+    std::printf("noise benchmark: %d^3, zoom %d, seed %u, %u hardware threads\n", n, t.zoom,
+                static_cast<unsigned>(t.seed), std::thread::hardware_concurrency());
+
+    ChildResult streamed, stored;
+    if (!measureFreshProcesses(o, argv0, streamed, stored)) {
+        return 1;
+    }
+    const water::NoiseVolume random = water::randomVolume(t.size, t.seed);
+    water::NoiseVolume fast;
+    if (!measureInProcess(t, random, fast)) {
+        return 1;
+    }
+    measureLesson(t, random, fast);
+    const double reference = measureReference(t, fast);
+    if (reference < 0.0) {
         return 1;
     }
     std::printf("stored path in a fresh process: %.1fx the reference\n",
@@ -336,7 +370,7 @@ int runParent(const Options& o, const char* argv0) {
         std::printf("note: below the 50x target (is the machine busy?)\n");
     }
     std::printf("speedup: %.1fx (reference %.3f s, fast %.2f ms, %d^3, zoom %d)\n", speedup,
-                reference, streamed.seconds * 1e3, n, zoom);
+                reference, streamed.seconds * 1e3, n, t.zoom);
     return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace water {
 
@@ -207,13 +208,16 @@ void TurbulenceSlices::initLevels(int zoom) {
     normalise_ = 1.0f / (2.0f * static_cast<float>(zoom));
     std::size_t drawn = 0;
     for (int s = zoom; s >= 1; s /= 2) {
-        const Level level{s, size_.width / s, size_.height / s, planeFloats_, drawn};
+        Level level{s, size_.width / s, size_.height / s, planeFloats_, drawn, {}};
+        for (int y = 0; y < size_.height; ++y) {
+            level.rows.push_back(axisTap(y, s, size_.height));
+        }
         // At s = 1 every frac is 0: one lattice plane a slice, read in place.
         if (s > 1) {
             planeFloats_ += static_cast<std::size_t>(level.lx) * static_cast<std::size_t>(level.ly);
         }
         drawn += s > 1 ? 2 : 1;
-        levels_.push_back(level);
+        levels_.push_back(std::move(level));
     }
 }
 
@@ -289,7 +293,7 @@ void TurbulenceSlices::compute(int z, float* out, Workspace& w) const {
         for (std::size_t li = 0; li < levels_.size(); ++li) {
             const Level& lv = levels_[li];
             // y: one interpolated lattice row c of this level.
-            const AxisTap ty = axisTap(y, lv.s, size_.height);
+            const AxisTap ty = lv.rows[static_cast<std::size_t>(y)];
             const std::size_t stride = w.viewStride_[li];
             const float* c = w.viewData_[li] + stride * static_cast<std::size_t>(ty.iPrev);
             if (ty.frac != 0.0f) {

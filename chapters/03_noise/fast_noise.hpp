@@ -104,10 +104,11 @@ class TurbulenceSlices {
 
   private:
     struct Level {
-        int s;                    // zoom of this level
-        int lx, ly;               // lattice size: W/s, H/s
-        std::size_t planeOffset;  // where its interpolated plane lives in Workspace::planes_
-        std::size_t firstDrawn;   // its planes in Workspace::drawn_
+        int s;                      // zoom of this level
+        int lx, ly;                 // lattice size: W/s, H/s
+        std::size_t planeOffset;    // where its interpolated plane lives in Workspace::planes_
+        std::size_t firstDrawn;     // its planes in Workspace::drawn_
+        std::vector<AxisTap> rows;  // axisTap(y, s, H) for every row y, worked out once
     };
     struct LatticePlane {
         const float* data;

@@ -108,19 +108,23 @@ class SlabSchedule {
         changed_.notify_all();
     }
 
-    // For the calling thread: waits until the next slab in order is done (returns it, to hand
-    // on) or one can be started (returns its index + slabs, to make); -1 when all are handed on.
-    int nextTask() {
+    // For the calling thread: waits until the next slab in order is done (to hand it on) or one
+    // can be started (to make it).
+    struct Task {
+        enum Kind { handOn, make, none } kind;
+        int slab;
+    };
+    Task nextTask() {
         std::unique_lock<std::mutex> lock(mutex_);
         for (;;) {
             if (failed_ || handedOn_ >= slabs_) {
-                return -1;
+                return {Task::none, -1};
             }
             if (done_[static_cast<std::size_t>(handedOn_)]) {
-                return handedOn_;
+                return {Task::handOn, handedOn_};
             }
             if (next_ < slabs_ && startable()) {
-                return slabs_ + next_++;
+                return {Task::make, next_++};
             }
             changed_.wait(lock);
         }
@@ -209,11 +213,13 @@ void streamHalfSlabs(NoiseSize size, const SliceMaker& make, const HalfSlabConsu
                 return;
             }
             // The calling thread hands the slabs on in order, and makes one when it must wait.
-            for (int task = schedule.nextTask(); task >= 0; task = schedule.nextTask()) {
-                if (task >= slabs) {
-                    makeSlab(task - slabs, worker, scratch);
+            using Task = SlabSchedule::Task;
+            for (Task task = schedule.nextTask(); task.kind != Task::none;
+                 task = schedule.nextTask()) {
+                if (task.kind == Task::make) {
+                    makeSlab(task.slab, worker, scratch);
                 } else {
-                    consume(task * slabDepth, depthOf(task), slot(task));
+                    consume(task.slab * slabDepth, depthOf(task.slab), slot(task.slab));
                     schedule.handedOn();
                 }
             }

@@ -19,9 +19,11 @@ add_executable(unit_tests
     unit/test_caustics.cpp
     unit/test_cli.cpp
     unit/test_cli_fuzz.cpp
+    unit/test_fast_noise.cpp
     unit/test_floating.cpp
     unit/test_fog.cpp
     unit/test_frame_clock.cpp
+    unit/test_half_float.cpp
     unit/test_height_normals.cpp
     unit/test_height_windows.cpp
     unit/test_image.cpp
@@ -30,6 +32,7 @@ add_executable(unit_tests
     unit/test_lighting.cpp
     unit/test_mesh_data.cpp
     unit/test_noise.cpp
+    unit/test_nrrd.cpp
     unit/test_optics.cpp
     unit/test_params.cpp
     unit/test_plot.cpp
@@ -43,7 +46,8 @@ add_executable(unit_tests
     unit/test_water_math.cpp
     unit/test_wave_plot.cpp
     unit/test_wave_settings.cpp
-    unit/test_waves.cpp)
+    unit/test_waves.cpp
+    nrrd_reader.cpp)
 target_link_libraries(unit_tests PRIVATE lesson08_math Catch2::Catch2 water_warnings)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(unit_tests TEST_PREFIX "unit: "

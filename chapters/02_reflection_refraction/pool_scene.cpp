@@ -80,7 +80,11 @@ std::array<Image, 6> makePoolSkyFaces() {
 PoolScene::PoolScene() : PoolScene(makePoolSkyFaces()) {}
 
 PoolScene::PoolScene(const std::array<Image, 6>& skyFaces) : sky_(makeSkyTexture(skyFaces)) {
-    const Image tiles = makeTileTexture(256, 4, {0.55f, 0.78f, 0.86f}, {0.9f, 0.92f, 0.9f}, 0.06f);
+    // Pale blue tiles 25 cm across with dark grout 3 cm wide: dark in every channel, not only
+    // in the red the water takes first, and wide enough to show in the refraction texture at
+    // 0.4 of the window, so the floor's grid reads through the water.
+    const Image tiles =
+        makeTileTexture(256, 4, {0.62f, 0.84f, 0.92f}, {0.13f, 0.18f, 0.24f}, 0.12f);
     tiles_ = makeTileTexture2D(tiles);
     const Image stone =
         makeTileTexture(256, 2, {0.78f, 0.72f, 0.62f}, {0.45f, 0.42f, 0.38f}, 0.03f);
@@ -137,9 +141,11 @@ PoolScene::PoolScene(const std::array<Image, 6>& skyFaces) : sky_(makeSkyTexture
 
     // Objects: above the water, below it, and crossing the surface.
     const glm::mat4 identity(1.0f);
-    parts_.push_back({&*sphere_,
-                      glm::scale(glm::translate(identity, {1.6f, 1.3f, -1.2f}), glm::vec3(0.6f)),
-                      materialPreset("gold"), nullptr, glm::vec2(1.0f)});
+    // The gold sphere rests on the deck by the pool's edge, where the water reflects it.
+    parts_.push_back(
+        {&*sphere_,
+         glm::scale(glm::translate(identity, {4.7f, layout_.deckY + 0.6f, -1.4f}), glm::vec3(0.6f)),
+         materialPreset("gold"), nullptr, glm::vec2(1.0f)});
     parts_.push_back({&*torus_,
                       glm::rotate(glm::translate(identity, {-1.6f, layout_.floorY + 0.6f, 0.8f}),
                                   glm::radians(70.0f), {1, 0, 0.3f}),
@@ -177,6 +183,17 @@ void PoolScene::drawSolids(const Program& solids, const Program& matte,
         drawParts(*program, program == &matte);
     }
     glDisable(GL_SCISSOR_TEST);
+}
+
+void PoolScene::drawDepth(const Program& depth, const WorldView& world) const {
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    depth.use();
+    setWorldView(depth, world);
+    for (const bool matte : {true, false}) {
+        drawParts(depth, matte);
+    }
+    glEnable(GL_CULL_FACE);
 }
 
 void PoolScene::drawSky(const Program& sky, const WorldView& world) const {

@@ -58,6 +58,10 @@ class PoolScene {
     // (MATTE 1), the others with `solids`. Sets the uniforms view, projection, cameraPosition,
     // clipPlane, sun.direction and tiles on both; the chapter sets its own parameters first.
     void drawSolids(const Program& solids, const Program& matte, const WorldView& world) const;
+    // Every solid's depth only, as a light sees them (a shadow map: chapter 08), into the bound
+    // target, which it does not clear: both faces, so that a wall lit from behind still casts its
+    // shadow. Sets view, projection and the per-part model on `depth`.
+    void drawDepth(const Program& depth, const WorldView& world) const;
     // The sky cube with `sky`, at the far plane (depth 1), so only where nothing nearer was
     // drawn: draw it last. Sets view, projection, cameraPosition, clipPlane, skyBox, deckY and
     // deckHalfWidth.

@@ -116,19 +116,4 @@ void AnimatedWater::moveObjects() {
     }
 }
 
-std::vector<glm::vec4> AnimatedWater::boundingSpheres() const {
-    std::vector<glm::vec4> spheres;
-    for (const Floater& f : floaters_) {
-        // The mesh's largest half extent: sphere 1, cube 0.5 per axis, torus 0.75 across.
-        const float meshRadius = f.shape == PoolScene::Shape::Sphere ? 1.0f
-                                 : f.shape == PoolScene::Shape::Cube ? 0.5f
-                                                                     : 0.75f;
-        const float scale = std::max({f.meshScale.x, f.meshScale.y, f.meshScale.z});
-        // Objects that are not shown cast no shadow: a sphere far away.
-        spheres.push_back(floating_ ? glm::vec4(f.pose.position, meshRadius * scale)
-                                    : glm::vec4(0.0f, 1000.0f, 0.0f, 0.0f));
-    }
-    return spheres;
-}
-
 }  // namespace water

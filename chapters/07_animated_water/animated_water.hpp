@@ -9,7 +9,8 @@
 //               (height_windows.hpp) and samples them exactly as the shader does; the hulls
 //               follow the surface or float by Archimedes' force (floating.hpp).
 //
-// Chapter 08 builds on this class: it reads the objects' bounding spheres for their shadows.
+// Chapter 08 builds on this class: its shadows and caustics see the floating objects as parts of
+// the pool.
 #pragma once
 
 #include "chapters/06_fresnel_fog/optical_water.hpp"
@@ -56,9 +57,6 @@ class AnimatedWater : public OpticalWater {
     // windows, exactly as water.vert computes it at a vertex: water.height + waves.height *
     // (texture value - mean). Throws std::out_of_range outside every object's footprint.
     float surfaceHeight(float x, float z, double t) const;
-    // A sphere around each floating object (centre, radius), for shadows: one far away for each
-    // while float.objects is off.
-    std::vector<glm::vec4> boundingSpheres() const;
 
   private:
     struct Floater : FloatingObject {

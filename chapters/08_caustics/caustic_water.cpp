@@ -34,7 +34,7 @@ void CausticWater::declare(Params& params) {
     params.addColor("caustics.tint", &tint_, {1.0f, 1.0f, 1.0f},
                     "the caustics' colour (photons: of all the sunlight under the water)");
     params.addBool("caustics.shadows", &shadows_, true,
-                   "photons: the floating objects block the light");
+                   "photons: what stands in the sun's way blocks their light");
     params
         .addInt("caustics.grid", &grid_, 96, 16, 256,
                 "photons: cells along each side of the grid sent down")
@@ -47,11 +47,18 @@ void CausticWater::declare(Params& params) {
         .addBool("caustics.compare", &compare_, false,
                  "split the screen: bands on the left, photons on the right")
         .uniform = false;
+    params
+        .addBool("shadows.sun", &sunShadows_, true,
+                 "the sun's shadows: the solids block its light, above and under the water")
+        .uniform = false;  // compiled in: SUN_SHADOWS
 }
 
 void CausticWater::setup(SetupContext& context) {
     AnimatedWater::setup(context);
     photons_ = &shaders().load("08_caustics/caustics.vert", "08_caustics/caustics.frag");
+    depth_ = &shaders().load("02_reflection_refraction/scene.vert", "08_caustics/depth.frag");
+    shadowAbove_.emplace(1024);
+    shadowBelow_.emplace(512);
     // One float channel (scene.frag reads .r).
     causticsTarget_.emplace(GL_R32F);
     compareTarget_.emplace(GL_RGBA8);
@@ -85,6 +92,12 @@ void CausticWater::render(const Frame& frame, GpuTimer& timer) {
 
 void CausticWater::beforePasses(const Frame& frame, GpuTimer& timer) {
     AnimatedWater::beforePasses(frame, timer);
+    // The maps the scene's shadows read, and the photons' (caustics.shadows).
+    if (sunShadows_ || (drawn_ == CausticsModel::Photons && shadows_)) {
+        auto pass = timer.pass("shadows");
+        drawShadows();
+        frame.bindTarget();
+    }
     if (drawn_ == CausticsModel::Photons) {
         auto pass = timer.pass("caustics");
         drawPhotons();
@@ -93,7 +106,9 @@ void CausticWater::beforePasses(const Frame& frame, GpuTimer& timer) {
 }
 
 ShaderDefines CausticWater::shaderDefines() const {
-    return AnimatedWater::shaderDefines().set("CAUSTICS_PHOTONS", drawn_ == CausticsModel::Photons);
+    return AnimatedWater::shaderDefines()
+        .set("CAUSTICS_PHOTONS", drawn_ == CausticsModel::Photons)
+        .set("SUN_SHADOWS", sunShadows_);
 }
 
 void CausticWater::setPassUniforms(const Program& solids) const {
@@ -101,6 +116,7 @@ void CausticWater::setPassUniforms(const Program& solids) const {
     solids.setTexture("causticsTexture", causticsTarget_->color(), kCausticsUnit);
     solids.set("poolWidth", poolWidth());
     setNet(solids);
+    setShadows(solids);
 }
 
 CausticNet CausticWater::net() const {
@@ -115,6 +131,44 @@ void CausticWater::setNet(const Program& program) const {
     program.set("net.floorY", n.floorY);
     program.set("net.wallHeight", n.wallHeight);
     program.set("net.signs", n.signs);
+}
+
+void CausticWater::drawShadows() {
+    const PoolLayout& layout = pool().layout();
+    const glm::vec3 toSun = poolSunDirection();
+    const glm::vec3 flatDown = refractedSunDirection(toSun, {0.0f, 1.0f, 0.0f}, ior());
+    // From the sun: the pool, the deck around it and what stands on them, up to 2 m above the
+    // deck. Under the water: the pool's water, floor to surface, along the refracted light.
+    const float top = layout.deckY + 2.0f;
+    const LightView above =
+        lightView(toSun, {0.0f, 0.5f * (layout.floorY + top), 0.0f},
+                  {layout.halfWidth + 3.0f, 0.5f * (top - layout.floorY), layout.halfWidth + 3.0f});
+    const float depth = waterHeight() - layout.floorY;
+    const LightView below =
+        lightView(-flatDown, {0.0f, layout.floorY + 0.5f * depth, 0.0f},
+                  {layout.halfWidth + 0.05f, 0.5f * depth + 0.05f, layout.halfWidth + 0.05f});
+    shadowAboveMatrix_ = shadowTextureMatrix(above);
+    shadowBelowMatrix_ = shadowTextureMatrix(below);
+
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);  // the depth a little further: no shadow of a face on itself
+    shadowAbove_->bind();
+    pool().drawDepth(*depth_, {above.view, above.projection, toSun * 100.0f,
+                               glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), std::nullopt});
+    // Only what lies under the water stands in the light's way there.
+    glEnable(GL_CLIP_DISTANCE0);
+    shadowBelow_->bind();
+    pool().drawDepth(*depth_, {below.view, below.projection, -flatDown * 100.0f,
+                               clipPlaneBelow(waterHeight(), 0.0f), std::nullopt});
+    glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void CausticWater::setShadows(const Program& program) const {
+    program.setTexture("shadowAbove", shadowAbove_->depth(), kShadowAboveUnit);
+    program.setTexture("shadowBelow", shadowBelow_->depth(), kShadowBelowUnit);
+    program.set("shadowAboveMatrix", shadowAboveMatrix_);
+    program.set("shadowBelowMatrix", shadowBelowMatrix_);
 }
 
 void CausticWater::drawPhotons() {
@@ -134,10 +188,7 @@ void CausticWater::drawPhotons() {
     setNet(*photons_);
     const float texel = netSide(net()) / static_cast<float>(resolution_);
     photons_->set("texelArea", texel * texel);
-    const std::vector<glm::vec4> spheres = boundingSpheres();
-    for (std::size_t i = 0; i < spheres.size(); ++i) {  // the shader's objects[3]
-        photons_->set("objects[" + std::to_string(i) + "]", spheres[i]);
-    }
+    setShadows(*photons_);
     setNormalUniforms(*photons_);
     photons_->setTexture("heightMap", heightMap(), kHeightMapUnit);
     photonGrid_->draw();

@@ -9,14 +9,18 @@
 
 #include "chapters/07_animated_water/animated_water.hpp"
 #include "chapters/08_caustics/caustics.hpp"
+#include "chapters/08_caustics/shadow_map.hpp"
+#include "chapters/08_caustics/sun_shadows.hpp"
 
 #include <optional>
 #include <vector>
 
 namespace water {
 
-// The scene's passes read the photons' floor texture from this unit.
+// The scene's passes read the photons' texture and the two shadow maps from these units.
 inline constexpr int kCausticsUnit = kHeightMapUnit + 1;
+inline constexpr int kShadowAboveUnit = kCausticsUnit + 1;
+inline constexpr int kShadowBelowUnit = kShadowAboveUnit + 1;
 
 enum class CausticsModel { Bands, Photons };
 
@@ -38,12 +42,13 @@ class CausticWater : public AnimatedWater {
     void overlay(const Frame& frame) override;
 
   protected:
-    // Chapter 07's, then the photon pass when the frame shows the photons.
+    // Chapter 07's, then the sun's shadow maps and the photon pass when the frame shows the
+    // photons.
     void beforePasses(const Frame& frame, GpuTimer& timer) override;
     std::string sceneFragment() const override { return "08_caustics/scene.frag"; }
-    // The model is compiled in: CAUSTICS_PHOTONS.
+    // The model is compiled in: CAUSTICS_PHOTONS; and the shadows, SUN_SHADOWS.
     ShaderDefines shaderDefines() const override;
-    // The photons' floor texture and where the floor is.
+    // The photons' texture, the pool's net, the shadow maps.
     void setPassUniforms(const Program& solids) const override;
 
   private:
@@ -53,17 +58,24 @@ class CausticWater : public AnimatedWater {
     // The pool's net for the light under flat water (caustics.hpp), and as the uniform `net`.
     CausticNet net() const;
     void setNet(const Program& program) const;
+    // The sun's two shadow maps (sun_shadows.hpp): the solids seen from the sun, and those under
+    // the water seen along its light there; and their uniforms on a program.
+    void drawShadows();
+    void setShadows(const Program& program) const;
 
     // Values come from declare(); the members only hold them.
     CausticsModel model_ = CausticsModel::Bands;
     int grid_ = 0, resolution_ = 0;
     float frequency_ = 0.0f, sharpness_ = 0.0f, intensity_ = 0.0f;
     glm::vec3 tint_{0.0f};
-    bool shadows_ = false, compare_ = false;
+    bool shadows_ = false, compare_ = false, sunShadows_ = false;
 
     CausticsModel drawn_ = CausticsModel::Bands;  // the model of the frame being drawn
     int gridBuilt_ = -1;
     const Program* photons_ = nullptr;
+    const Program* depth_ = nullptr;
+    std::optional<ShadowMap> shadowAbove_, shadowBelow_;
+    glm::mat4 shadowAboveMatrix_{1.0f}, shadowBelowMatrix_{1.0f};
     std::optional<Mesh> photonGrid_;
     std::optional<Framebuffer> causticsTarget_, compareTarget_;
 };

@@ -21,7 +21,9 @@ class Caustics final : public water::CausticWater {
                 "the complete scene, above and below.",
                 views(),
                 {},
-                {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off"}, ""}};
+                {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off",
+                  "shadows.sun=off"},
+                 ""}};
     }
 
     void declare(water::Params& params) override {

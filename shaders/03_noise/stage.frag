@@ -17,7 +17,7 @@ out vec4 fragColor;
 
 void main() {
     vec2 pixel = uv * sizeInPixels;
-    if (min(pixel.x, pixel.y) < 1.0 || max(sizeInPixels.x - pixel.x, sizeInPixels.y - pixel.y) < 1.0) {
+    if (min(pixel.x, pixel.y) < 1.0 || min(sizeInPixels.x - pixel.x, sizeInPixels.y - pixel.y) < 1.0) {
         fragColor = vec4(1.0);  // frame
         return;
     }

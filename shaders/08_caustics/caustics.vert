@@ -11,12 +11,12 @@ layout(location = 0) in vec3 inPosition;
 #include "06_fresnel_fog/map_normals.glsl"
 #include "08_caustics/caustics.glsl"
 #include "08_caustics/params.glsl"
+#include "08_caustics/sun_shadows.glsl"
 
 uniform CausticNet net;
-uniform vec4 objects[3];  // the floating objects as spheres (centre, radius)
 
 out vec2 surfaceXZ;  // where on the surface this light came in (its cell's own area)
-out float blocked;   // 1 where a floating object stands in the light's way
+out float blocked;   // 1 where something stands in the light's way
 
 void main() {
     vec2 xz = inPosition.xz;
@@ -26,20 +26,11 @@ void main() {
     vec3 down = refractedSunDirection(sun.direction, n, water.ior);
     vec3 landed = firstPoolHit(net, surface, down);
 
-    // In the light's way: a floating object the ray to the sun passes through, above or below
-    // the surface (a sphere around each).
-    blocked = 0.0;
-    for (int i = 0; caustics.shadows && i < 3; ++i) {
-        vec3 towards = objects[i].xyz - surface;
-        // The sun's ray above the surface, and the refracted one below it.
-        for (int side = 0; side < 2; ++side) {
-            vec3 dir = side == 0 ? sun.direction : down;
-            float along = dot(towards, dir);
-            if (along > 0.0 && length(towards - along * dir) < objects[i].w) {
-                blocked = 1.0;
-            }
-        }
-    }
+    // In the light's way: a solid between the sun and the surface, or between the surface and
+    // where the light lands (the sun's shadow maps).
+    blocked = caustics.shadows ? 1.0 - visibleIn(shadowAbove, shadowAboveMatrix, surface) *
+                                           visibleIn(shadowBelow, shadowBelowMatrix, landed)
+                               : 0.0;
     surfaceXZ = xz;
     gl_Position = vec4(netTextureCoordinate(net, landed) * 2.0 - 1.0, 0.0, 1.0);
 }

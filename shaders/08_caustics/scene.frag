@@ -12,26 +12,40 @@
 #include "08_caustics/caustics.glsl"
 #include "08_caustics/params.glsl"
 #include "08_caustics/photon_light.glsl"
+#include "08_caustics/sun_shadows.glsl"
+#ifndef SUN_SHADOWS
+#define SUN_SHADOWS 1  // shadows.sun, compiled in
+#endif
 #ifndef CAUSTICS_PHOTONS
 #define CAUSTICS_PHOTONS 0  // caustics.model: 0 bands, 1 photons (compiled in)
 #endif
 
 // Under water, in the passes that look at the water's side (WATER_SIDE): the photons' light on
-// the floor and the lit walls; elsewhere chapter 07's sun through the waves.
+// the floor and the lit walls; elsewhere chapter 07's sun through the waves. Both less what the
+// solids keep from the point (SUN_SHADOWS; the photons' light already lacks what the solids keep
+// from the surface).
 #ifndef SCENE_SUN_LIGHT
 #define SCENE_SUN_LIGHT
 vec3 sunLightAt(vec3 worldPosition, vec3 normal, out vec3 toSun) {
 #if WATER_SIDE && CAUSTICS_PHOTONS
     if (worldPosition.y < water.height && onNet(worldPosition, normal)) {
-        return photonSunLight(worldPosition, normal, toSun);
+        vec3 photons = photonSunLight(worldPosition, normal, toSun);
+#if SUN_SHADOWS
+        photons *= visibleIn(shadowBelow, shadowBelowMatrix, worldPosition);
+#endif
+        return photons;
     }
 #endif
 #if WATER_SIDE && SUNLIGHT_REFRACTED
-    return refractedSunLight(worldPosition, toSun);
+    vec3 light = refractedSunLight(worldPosition, toSun);
 #else
     toSun = sun.direction;
-    return sun.color;
+    vec3 light = sun.color;
 #endif
+#if SUN_SHADOWS
+    light *= sunVisibility(worldPosition);
+#endif
+    return light;
 }
 #endif
 

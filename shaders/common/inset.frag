@@ -7,6 +7,6 @@ out vec4 fragColor;
 
 void main() {
     vec2 pixel = uv * sizeInPixels;
-    bool frame = min(pixel.x, pixel.y) < 2.0 || max(sizeInPixels.x - pixel.x, sizeInPixels.y - pixel.y) < 2.0;
+    bool frame = min(pixel.x, pixel.y) < 2.0 || min(sizeInPixels.x - pixel.x, sizeInPixels.y - pixel.y) < 2.0;
     fragColor = frame ? vec4(1.0) : vec4(texture(image, uv).rgb, 1.0);
 }

@@ -11,14 +11,31 @@
 //   fewdark REGION LEVEL MAX             at most MAX pixels of the region have every channel at
 //                                        or below LEVEL (a hole in the picture, or a NaN written
 //                                        as 0, shows as black)
+//   changed REGION OTHER.png LEVELS MINSHARE   at least MINSHARE (0..1) of the region's pixels
+//                                        differ from OTHER's same pixels by more than LEVELS in
+//                                        some channel
+//   luminance REGION MIN                 the region's mean luminance (0.2126 R + 0.7152 G +
+//                                        0.0722 B, in levels) is at least MIN
+//   stripes REGION MAX                   the standard deviation of the region's column means of
+//                                        luminance is at most MAX levels (broad bright stripes
+//                                        make it large)
+//   grid REGION CYCLES MINRATIO          along the region's rows, the luminance's power at CYCLES
+//                                        cycles across the region (a tile grid's frequency) is
+//                                        at least MINRATIO times the median power of the
+//                                        frequencies around it (CYCLES +- 2 to +- 8)
+//   newred REGION OTHER.png MAX          at most MAX pixels of the region are red-dominant (red
+//                                        above green and blue by 8 levels) where OTHER's are not
 // REGION is X,Y,W,H in pixels from the top-left corner, or "all". Prints what it measured;
 // exit 0 when the check holds, 1 when not (or a file cannot be read), 2 on bad usage.
 #include "common/core/image.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <functional>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,6 +47,8 @@ namespace {
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+using Args = std::vector<std::string>;
 
 std::vector<double> numbers(const std::string& text, std::size_t count, const char* what) {
     std::vector<double> values;
@@ -49,89 +68,255 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const ch
     return values;
 }
 
+double number(const std::string& text, const char* what) {
+    return numbers(text, 1, what)[0];
+}
+
 water::ImageRegion region(const std::string& text, const water::Image& image) {
     if (text == "all") {
         return water::wholeImage(image);
     }
     const std::vector<double> v = numbers(text, 4, "region (X,Y,W,H or all)");
-    return water::ImageRegion{static_cast<int>(v[0]), static_cast<int>(v[1]),
-                              static_cast<int>(v[2]), static_cast<int>(v[3])};
+    const water::ImageRegion r{static_cast<int>(v[0]), static_cast<int>(v[1]),
+                               static_cast<int>(v[2]), static_cast<int>(v[3])};
+    if (r.x < 0 || r.y < 0 || r.width < 1 || r.height < 1 || r.x + r.width > image.width ||
+        r.y + r.height > image.height) {
+        throw UsageError("region '" + text + "' is not inside the image");
+    }
+    return r;
 }
 
-bool check(const std::vector<std::string>& args) {
-    const std::string& what = args.at(1);
-    const water::Image image = water::readPng(args[0], 3);
-    if (what == "size" && args.size() == 4) {
-        std::printf("%s is %dx%d\n", args[0].c_str(), image.width, image.height);
-        return image.width == std::atoi(args[2].c_str()) &&
-               image.height == std::atoi(args[3].c_str());
-    }
-    if (what == "fewdark" && args.size() == 5) {
-        const water::ImageRegion r = region(args[2], image);
-        const int level = std::atoi(args[3].c_str());
-        const long limit = std::atol(args[4].c_str());
-        long dark = 0;
-        for (int y = r.y; y < r.y + r.height; ++y) {
-            for (int x = r.x; x < r.x + r.width; ++x) {
-                const std::size_t i =
-                    (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-                     static_cast<std::size_t>(x)) *
-                    3;
-                if (image.pixels[i] <= level && image.pixels[i + 1] <= level &&
-                    image.pixels[i + 2] <= level) {
-                    ++dark;
-                }
-            }
+// The channels of pixel (x, y), an RGB image.
+const std::uint8_t* pixel(const water::Image& image, int x, int y) {
+    return image.pixels.data() +
+           (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+            static_cast<std::size_t>(x)) *
+               3;
+}
+
+double luminanceAt(const water::Image& image, int x, int y) {
+    const std::uint8_t* p = pixel(image, x, y);
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+}
+
+// Calls `visit(x, y)` for every pixel of the region.
+void forEach(const water::ImageRegion& r, const std::function<void(int, int)>& visit) {
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            visit(x, y);
         }
-        std::printf("%ld pixels of %s at or below %d in every channel (at most %ld)\n", dark,
-                    args[2].c_str(), level, limit);
-        return dark <= limit;
     }
-    if (what == "color" && args.size() == 5) {
-        const std::vector<double> mean = water::meanColor(image, region(args[2], image));
-        const std::vector<double> expected = numbers(args[3], 3, "colour (R,G,B)");
-        const double tolerance = numbers(args[4], 1, "tolerance")[0];
-        std::printf("mean colour of %s: %.1f,%.1f,%.1f (expected %s within %g)\n", args[2].c_str(),
-                    mean[0], mean[1], mean[2], args[3].c_str(), tolerance);
-        for (std::size_t c = 0; c < 3; ++c) {
-            if (std::abs(mean[c] - expected[c]) > tolerance) {
-                return false;
-            }
+}
+
+bool sizeCheck(const water::Image& image, const Args& a) {
+    std::printf("%s is %dx%d\n", a[0].c_str(), image.width, image.height);
+    return image.width == std::atoi(a[2].c_str()) && image.height == std::atoi(a[3].c_str());
+}
+
+bool fewDark(const water::Image& image, const Args& a) {
+    const int level = std::atoi(a[3].c_str());
+    const long limit = std::atol(a[4].c_str());
+    long dark = 0;
+    forEach(region(a[2], image), [&](int x, int y) {
+        const std::uint8_t* p = pixel(image, x, y);
+        dark += p[0] <= level && p[1] <= level && p[2] <= level ? 1 : 0;
+    });
+    std::printf("%ld pixels of %s at or below %d in every channel (at most %ld)\n", dark,
+                a[2].c_str(), level, limit);
+    return dark <= limit;
+}
+
+bool color(const water::Image& image, const Args& a) {
+    const std::vector<double> mean = water::meanColor(image, region(a[2], image));
+    const std::vector<double> expected = numbers(a[3], 3, "colour (R,G,B)");
+    const double tolerance = number(a[4], "tolerance");
+    std::printf("mean colour of %s: %.1f,%.1f,%.1f (expected %s within %g)\n", a[2].c_str(),
+                mean[0], mean[1], mean[2], a[3].c_str(), tolerance);
+    for (std::size_t c = 0; c < 3; ++c) {
+        if (std::abs(mean[c] - expected[c]) > tolerance) {
+            return false;
         }
-        return true;
     }
-    if (what == "samecolor" && args.size() == 6) {
-        const water::Image other = water::readPng(args[3], 3);
-        const std::vector<double> a = water::meanColor(image, region(args[2], image));
-        const std::vector<double> b = water::meanColor(other, region(args[4], other));
-        const double tolerance = numbers(args[5], 1, "tolerance")[0];
-        std::printf("mean colour of %s: %.1f,%.1f,%.1f; of %s of %s: %.1f,%.1f,%.1f (within %g)\n",
-                    args[2].c_str(), a[0], a[1], a[2], args[4].c_str(), args[3].c_str(), b[0], b[1],
-                    b[2], tolerance);
-        for (std::size_t c = 0; c < 3; ++c) {
-            if (std::abs(a[c] - b[c]) > tolerance) {
-                return false;
-            }
+    return true;
+}
+
+bool sameColor(const water::Image& image, const Args& a) {
+    const water::Image other = water::readPng(a[3], 3);
+    const std::vector<double> m = water::meanColor(image, region(a[2], image));
+    const std::vector<double> n = water::meanColor(other, region(a[4], other));
+    const double tolerance = number(a[5], "tolerance");
+    std::printf("mean colour of %s: %.1f,%.1f,%.1f; of %s of %s: %.1f,%.1f,%.1f (within %g)\n",
+                a[2].c_str(), m[0], m[1], m[2], a[4].c_str(), a[3].c_str(), n[0], n[1], n[2],
+                tolerance);
+    for (std::size_t c = 0; c < 3; ++c) {
+        if (std::abs(m[c] - n[c]) > tolerance) {
+            return false;
         }
-        return true;
     }
-    if ((what == "differs" || what == "same") && args.size() == 6) {
-        const water::Image other = water::readPng(args[3], 3);
-        const double d =
-            water::regionDifference(image, region(args[2], image), other, region(args[4], other));
-        const double limit = numbers(args[5], 1, "limit")[0];
-        std::printf("%s of %s against %s of %s: mean difference %.3f (%s %g)\n", args[2].c_str(),
-                    args[0].c_str(), args[4].c_str(), args[3].c_str(), d,
-                    what == "differs" ? "at least" : "at most", limit);
-        return what == "differs" ? d >= limit : d <= limit;
+    return true;
+}
+
+bool differsOrSame(const water::Image& image, const Args& a) {
+    const water::Image other = water::readPng(a[3], 3);
+    const double d =
+        water::regionDifference(image, region(a[2], image), other, region(a[4], other));
+    const double limit = number(a[5], "limit");
+    const bool differs = a[1] == "differs";
+    std::printf("%s of %s against %s of %s: mean difference %.3f (%s %g)\n", a[2].c_str(),
+                a[0].c_str(), a[4].c_str(), a[3].c_str(), d, differs ? "at least" : "at most",
+                limit);
+    return differs ? d >= limit : d <= limit;
+}
+
+bool changed(const water::Image& image, const Args& a) {
+    const water::Image other = water::readPng(a[3], 3);
+    if (other.width != image.width || other.height != image.height) {
+        throw UsageError("'changed' compares images of the same size");
     }
-    throw UsageError("unknown check or wrong number of arguments: " + what);
+    const double levels = number(a[4], "levels");
+    const double least = number(a[5], "share");
+    long count = 0;
+    long total = 0;
+    forEach(region(a[2], image), [&](int x, int y) {
+        const std::uint8_t* p = pixel(image, x, y);
+        const std::uint8_t* q = pixel(other, x, y);
+        int most = 0;
+        for (int c = 0; c < 3; ++c) {
+            most = std::max(most, std::abs(static_cast<int>(p[c]) - static_cast<int>(q[c])));
+        }
+        count += most > levels ? 1 : 0;
+        ++total;
+    });
+    const double share = static_cast<double>(count) / static_cast<double>(total);
+    std::printf("%.2f%% of %s changed by more than %g levels against %s (at least %.2f%%)\n",
+                100.0 * share, a[2].c_str(), levels, a[3].c_str(), 100.0 * least);
+    return share >= least;
+}
+
+bool luminance(const water::Image& image, const Args& a) {
+    double sum = 0.0;
+    long n = 0;
+    forEach(region(a[2], image), [&](int x, int y) {
+        sum += luminanceAt(image, x, y);
+        ++n;
+    });
+    const double mean = sum / static_cast<double>(n);
+    const double least = number(a[3], "luminance");
+    std::printf("mean luminance of %s: %.1f levels (at least %g)\n", a[2].c_str(), mean, least);
+    return mean >= least;
+}
+
+// The mean luminance of each column of the region.
+std::vector<double> columnMeans(const water::Image& image, const water::ImageRegion& r) {
+    std::vector<double> means(static_cast<std::size_t>(r.width), 0.0);
+    forEach(r, [&](int x, int y) {
+        means[static_cast<std::size_t>(x - r.x)] += luminanceAt(image, x, y) / r.height;
+    });
+    return means;
+}
+
+bool stripes(const water::Image& image, const Args& a) {
+    const std::vector<double> means = columnMeans(image, region(a[2], image));
+    double mean = 0.0;
+    for (double m : means) {
+        mean += m / static_cast<double>(means.size());
+    }
+    double variance = 0.0;
+    for (double m : means) {
+        variance += (m - mean) * (m - mean) / static_cast<double>(means.size());
+    }
+    const double deviation = std::sqrt(variance);
+    const double most = number(a[3], "levels");
+    std::printf("column means of %s: standard deviation %.2f levels (at most %g)\n", a[2].c_str(),
+                deviation, most);
+    return deviation <= most;
+}
+
+// The power of the rows' luminance at k cycles across the region, averaged over the rows.
+double rowPower(const water::Image& image, const water::ImageRegion& r, int k) {
+    const double pi = 3.14159265358979323846;
+    double power = 0.0;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        double re = 0.0;
+        double im = 0.0;
+        double mean = 0.0;
+        for (int x = 0; x < r.width; ++x) {
+            mean += luminanceAt(image, r.x + x, y) / r.width;
+        }
+        for (int x = 0; x < r.width; ++x) {
+            const double v = luminanceAt(image, r.x + x, y) - mean;
+            const double angle = 2.0 * pi * k * x / r.width;
+            re += v * std::cos(angle);
+            im -= v * std::sin(angle);
+        }
+        power += (re * re + im * im) / r.height;
+    }
+    return power;
+}
+
+bool grid(const water::Image& image, const Args& a) {
+    const water::ImageRegion r = region(a[2], image);
+    const int cycles = std::atoi(a[3].c_str());
+    const double least = number(a[4], "ratio");
+    if (cycles < 9 || cycles + 8 > r.width / 2) {
+        throw UsageError("'grid' needs 9 <= CYCLES and CYCLES + 8 <= half the region's width");
+    }
+    std::vector<double> around;
+    for (int d = 2; d <= 8; ++d) {
+        around.push_back(rowPower(image, r, cycles - d));
+        around.push_back(rowPower(image, r, cycles + d));
+    }
+    std::sort(around.begin(), around.end());
+    const double median = 0.5 * (around[around.size() / 2 - 1] + around[around.size() / 2]);
+    // The peak may fall a frequency either side of CYCLES (the region's edges are a pixel off).
+    const double peak = std::max({rowPower(image, r, cycles - 1), rowPower(image, r, cycles),
+                                  rowPower(image, r, cycles + 1)});
+    const double ratio = peak / std::max(median, 1e-12);
+    std::printf("power at %d cycles across %s: %.1f times the median around it (at least %g)\n",
+                cycles, a[2].c_str(), ratio, least);
+    return ratio >= least;
+}
+
+bool redDominant(const std::uint8_t* p) {
+    return p[0] > p[1] + 8 && p[0] > p[2] + 8;
+}
+
+bool newRed(const water::Image& image, const Args& a) {
+    const water::Image other = water::readPng(a[3], 3);
+    if (other.width != image.width || other.height != image.height) {
+        throw UsageError("'newred' compares images of the same size");
+    }
+    const long most = std::atol(a[4].c_str());
+    long count = 0;
+    forEach(region(a[2], image), [&](int x, int y) {
+        count += redDominant(pixel(image, x, y)) && !redDominant(pixel(other, x, y)) ? 1 : 0;
+    });
+    std::printf("%ld pixels of %s red-dominant where %s's are not (at most %ld)\n", count,
+                a[2].c_str(), a[3].c_str(), most);
+    return count <= most;
+}
+
+bool check(const Args& args) {
+    // Each check: its function and how many arguments the command line has with it.
+    static const std::map<std::string,
+                          std::pair<bool (*)(const water::Image&, const Args&), std::size_t>>
+        checks = {{"size", {sizeCheck, 4}},        {"fewdark", {fewDark, 5}},
+                  {"color", {color, 5}},           {"samecolor", {sameColor, 6}},
+                  {"differs", {differsOrSame, 6}}, {"same", {differsOrSame, 6}},
+                  {"changed", {changed, 6}},       {"luminance", {luminance, 4}},
+                  {"stripes", {stripes, 4}},       {"grid", {grid, 5}},
+                  {"newred", {newRed, 5}}};
+    const auto found = checks.find(args.at(1));
+    if (found == checks.end() || found->second.second != args.size()) {
+        throw UsageError("unknown check or wrong number of arguments: " + args.at(1));
+    }
+    return found->second.first(water::readPng(args[0], 3), args);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::vector<std::string> args(argv + 1, argv + argc);
+    const Args args(argv + 1, argv + argc);
     try {
         if (args.size() < 2) {
             throw UsageError("no check given");
@@ -145,8 +330,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "image_probe: %s\nusage: image_probe IMAGE.png size W H | color REGION "
                      "R,G,B TOLERANCE | samecolor REGION OTHER.png REGION TOLERANCE | differs "
-                     "REGION OTHER.png REGION MIN | same REGION "
-                     "OTHER.png REGION MAX\n",
+                     "REGION OTHER.png REGION MIN | same REGION OTHER.png REGION MAX | fewdark "
+                     "REGION LEVEL MAX | changed REGION OTHER.png LEVELS MINSHARE | luminance "
+                     "REGION MIN | stripes REGION MAX | grid REGION CYCLES MINRATIO | newred "
+                     "REGION OTHER.png MAX\n",
                      error.what());
         return 2;
     } catch (const std::exception& error) {

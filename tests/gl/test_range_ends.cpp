@@ -94,7 +94,8 @@ struct Findings {
 template <typename Base>
 class RangeEnds final : public Base {
   public:
-    RangeEnds(Findings& findings, std::string id) : findings_(findings), id_(std::move(id)) {}
+    RangeEnds(Findings& findings, std::string id, std::vector<Case> cases)
+        : findings_(findings), id_(std::move(id)), cases_(std::move(cases)) {}
 
     // The chapter's own id: the run loop checks that its shader folder exists.
     water::ChapterInfo info() const override {
@@ -104,14 +105,13 @@ class RangeEnds final : public Base {
     void declare(water::Params& params) override {
         Base::declare(params);
         params_ = &params;
-        cases_ = rangeEnds(params);
-        for (const water::Param& p : params.all()) {
-            saved_.push_back({p.name, p.value()});
-        }
-        findings_.cases = cases_.size();
     }
+    // The parameters as the command line left them: what every case starts from.
     void setup(water::SetupContext& context) override {
         Base::setup(context);
+        for (const water::Param& p : params_->all()) {
+            saved_.push_back({p.name, p.value()});
+        }
         target_.emplace(GL_RGBA32F);
     }
     // Frame i shows case i - 1: every parameter as declared, then the case's one setting.
@@ -161,30 +161,38 @@ class RangeEnds final : public Base {
     std::optional<water::Framebuffer> target_;
 };
 
+// Runs the chapter `Base` headless with `sets` (--set NAME=VALUE, for every case), one frame a
+// case.
 template <typename Base>
-Findings run(const std::string& id, const std::string& view) {
+Findings run(const std::string& id, const std::string& view, const std::vector<std::string>& sets) {
     Findings findings;
-    // One frame more than there are cases (the first shows the defaults); the count is known
-    // once the chapter has declared its parameters, so a first run with --list-params counts.
-    std::vector<std::string> args = {"range_ends", "--list-params"};
+    // The cases from the parameters as the command line leaves them.
+    std::vector<Case> cases;
     {
-        std::vector<char*> argv;
-        for (std::string& a : args) {
-            argv.push_back(a.data());
+        RangeEnds<Base> chapter(findings, id, {});
+        water::Params params;
+        chapter.declare(params);
+        for (const std::string& set : sets) {
+            const std::size_t equals = set.find('=');
+            params.set(set.substr(0, equals), set.substr(equals + 1));
         }
-        std::cout.setstate(std::ios::failbit);  // the listing is not what this test reads
-        water::runChapter(static_cast<int>(argv.size()), argv.data(),
-                          [&] { return std::make_unique<RangeEnds<Base>>(findings, id); });
-        std::cout.clear();
+        cases = rangeEnds(params);
     }
-    args = {"range_ends", "--headless", "--size", "64x36",    "--time",
-            "2",          "--view",     view,     "--frames", std::to_string(findings.cases + 1)};
+    findings.cases = cases.size();
+    // One frame more than there are cases: the first shows the chapter as the sets leave it.
+    std::vector<std::string> args = {
+        "range_ends", "--headless", "--size", "64x36",    "--time",
+        "2",          "--view",     view,     "--frames", std::to_string(cases.size() + 1)};
+    for (const std::string& set : sets) {
+        args.push_back("--set");
+        args.push_back(set);
+    }
     std::vector<char*> argv;
     for (std::string& a : args) {
         argv.push_back(a.data());
     }
     const int status = water::runChapter(static_cast<int>(argv.size()), argv.data(), [&] {
-        return std::make_unique<RangeEnds<Base>>(findings, id);
+        return std::make_unique<RangeEnds<Base>>(findings, id, cases);
     });
     REQUIRE(status == 0);
     return findings;
@@ -199,16 +207,20 @@ void check(const Findings& findings) {
     CHECK(findings.faults.empty());
 }
 
+// A small noise volume: a wave or noise setting builds it again, and whether a value gives a
+// finite image does not depend on its size (noise.size's own ends are among the cases).
+const std::vector<std::string> kSmallVolume = {"noise.size=32"};
+
 }  // namespace
 
 TEST_CASE("the complete scene gives a finite image at every range end, above", "[range]") {
-    check(run<water::CausticWater>("08_caustics", "above"));
+    check(run<water::CausticWater>("08_caustics", "above", kSmallVolume));
 }
 
 TEST_CASE("the complete scene gives a finite image at every range end, below", "[range]") {
-    check(run<water::CausticWater>("08_caustics", "below"));
+    check(run<water::CausticWater>("08_caustics", "below", kSmallVolume));
 }
 
 TEST_CASE("chapter 01 gives a finite image at every range end", "[range]") {
-    check(run<water::LitObjects>("01_ads_lighting", "front"));
+    check(run<water::LitObjects>("01_ads_lighting", "front", {}));
 }

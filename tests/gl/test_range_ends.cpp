@@ -181,7 +181,7 @@ Findings run(const std::string& id, const std::string& view, const std::vector<s
     findings.cases = cases.size();
     // One frame more than there are cases: the first shows the chapter as the sets leave it.
     std::vector<std::string> args = {
-        "range_ends", "--headless", "--size", "64x36",    "--time",
+        "range_ends", "--headless", "--size", "128x72",   "--time",
         "2",          "--view",     view,     "--frames", std::to_string(cases.size() + 1)};
     for (const std::string& set : sets) {
         args.push_back("--set");
@@ -207,9 +207,9 @@ void check(const Findings& findings) {
     CHECK(findings.faults.empty());
 }
 
-// A small noise volume: a wave or noise setting builds it again, and whether a value gives a
+// A small noise volume (64^3): a wave or noise setting builds it again, and whether a value gives a
 // finite image does not depend on its size (noise.size's own ends are among the cases).
-const std::vector<std::string> kSmallVolume = {"noise.size=32"};
+const std::vector<std::string> kSmallVolume = {"noise.size=64"};
 
 }  // namespace
 

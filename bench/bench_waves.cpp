@@ -30,7 +30,7 @@ double secondsSince(Clock::time_point start) {
 
 struct Options {
     int size = 256;
-    std::string preset = "seed";
+    std::string preset = "paper";
 };
 
 Options parse(int argc, char** argv) {

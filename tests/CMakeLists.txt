@@ -259,7 +259,7 @@ endforeach()
 foreach(view above below)
     water_golden_test(07_animated_water ${view} AT 3.5)
     water_golden_test(07_animated_water ${view} AS 06_fresnel_fog
-        SET sunlight.refracted=off float.objects=off fresnel.plot=on waves.preset=seed)
+        SET sunlight.refracted=off float.objects=off fresnel.plot=on waves.preset=paper)
 endforeach()
 
 # Chapter 06 draws chapter 05's normals with chapters/05_wave_normals/lit_waves.cpp: with chapter 02's
@@ -694,7 +694,7 @@ water_cli_test(NAME "04 exponent not a whole number" CHAPTER 04_sine_waves EXIT 
 water_cli_test(NAME "04 exponent zero" CHAPTER 04_sine_waves EXIT 2
     OUTPUT "wave2.exponent.*a whole number in 1..6" ARGS --headless --set wave2.exponent=0)
 water_cli_test(NAME "04 unknown preset" CHAPTER 04_sine_waves EXIT 2
-    OUTPUT "waves.preset.*seed\\|calm\\|choppy" ARGS --headless --set waves.preset=stormy)
+    OUTPUT "waves.preset.*paper\\|calm\\|choppy\\|pool" ARGS --headless --set waves.preset=stormy)
 # A preset writes its waves when it is set: a --set after it still wins.
 water_cli_test(NAME "04 preset, then one wave changed" CHAPTER 04_sine_waves EXIT 0
     OUTPUT "waves.count +2 .*wave1.amplitude +0.2 "
@@ -708,7 +708,7 @@ water_cli_test(NAME "04 the waves move" CHAPTER 04_sine_waves GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --set waves.plot=off
     OTHER_ARGS --headless --size 320x180 --time 3 --set waves.plot=off
     CHECK "shot differs 228,104,72,72 other 228,104,72,72 3")
-# The seed's waves at t = 2 s, scale 2 (x' = 2x): W3 = 0.05 (sin(2 - x') + 2)^3 and the sum
+# The course paper's waves at t = 2 s, scale 2 (x' = 2x): W3 = 0.05 (sin(2 - x') + 2)^3 and the sum
 # W1 + W2 + W3, worked out by hand (docs/04_sine_waves.md). At 640x360 the plot frame is
 # left 414, top 26, 220 x 86 pixels (common/core/slices.cpp: panels of 144 with a margin of 6;
 # the plot 3/4 of two of them wide and 3/5 of one high, in the top right corner, 20 pixels
@@ -785,7 +785,7 @@ water_cli_test(NAME "06 the horizon fades into the fog" CHAPTER 06_fresnel_fog G
     ARGS --headless --size 320x180 --time 2 --set fresnel.plot=off
     CHECK "shot color 0,30,40,4 199,189,224 12")
 
-# Chapter 07: the volume loops in time (every phi a whole number): one period of the seed's
+# Chapter 07: the volume loops in time (every phi a whole number): one period of the course paper's
 # waves (2 pi s) later, the same picture, objects included when they follow the surface. (It
 # measures 0; a loop one slice short per period, D/(D - 1) too fast, measures 0.39.)
 water_cli_test(NAME "07 a period later, the same water" CHAPTER 07_animated_water GL EXIT 0

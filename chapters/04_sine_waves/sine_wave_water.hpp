@@ -27,8 +27,8 @@ inline constexpr int kHeightVolumeUnit = kNoiseVolumeUnit;
 
 class SineWaveWater : public NoisyWater {
   public:
-    // Chapter 03's (its panels off by default), then waves.*, wave1.* ... wave8.* (the seed's
-    // three first: wave_settings.cpp).
+    // Chapter 03's (its panels off by default), then waves.*, wave1.* ... wave8.* (the course
+    // paper's three first: wave_settings.cpp).
     void declare(Params& params) override;
     void setup(SetupContext& context) override;
     // Builds the height volume the first time, and again when a wave or the mix changed or the
@@ -86,9 +86,9 @@ class SineWaveWater : public NoisyWater {
     // The texture coordinate of pool (x, z) at time t, as the shaders compute it.
     glm::vec3 textureCoordinate(float x, float z, float t) const;
     float heightScale() const { return settings_.height; }  // waves.height
-    float scale() const { return settings_.build.scale; }   // seed units per metre
+    float scale() const { return settings_.build.scale; }   // paper units per metre
     bool displaced() const { return settings_.displace; }
-    // Metres per seed unit of the wave sum in the drawn heights (analyticWaveNormal's scale).
+    // Metres per paper unit of the wave sum in the drawn heights (analyticWaveNormal's scale).
     float waveHeightScale() const;
     // The waves as built, as the GLSL array `Wave waveList[kMaxWaves]` and `int waveCount`
     // (04_sine_waves/waves.glsl), on the current program.

@@ -11,7 +11,7 @@
 namespace water {
 
 // W1 ... Wn, then "sum", `samples` values each from x = -poolWidth/2 to +poolWidth/2 (metres;
-// the waves see x * scale seed units), at time t.
+// the waves see x * scale paper units), at time t.
 std::vector<PlotSeries> superpositionSeries(const std::vector<Wave>& waves, float poolWidth,
                                             float scale, float t, int samples = 160);
 

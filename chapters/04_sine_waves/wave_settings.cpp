@@ -22,7 +22,7 @@ void declareWave(Params& params, Wave& w, int index) {
     cpu(params.addFloat(n + "direction", &w.directionDegrees, 0.0f, -360.0f, 360.0f,
                         "theta, degrees: the crests travel along (cos, sin) in (x, z)"));
     cpu(params.addFloat(n + "spatialFrequency", &w.spatialFrequency, 1.0f, 0.0f, 8.0f,
-                        "omega, radians per seed unit"));
+                        "omega, radians per paper unit"));
     cpu(params.addFloat(n + "timeFrequency", &w.timeFrequency, 1.0f, 0.0f, 8.0f,
                         "phi, radians per second (a whole number in the volume)"));
     cpu(params.addFloat(n + "phase", &w.phase, 0.0f, -6.3f, 6.3f, "c, radians"));
@@ -46,7 +46,7 @@ void declareWaveSettings(Params& params, WaveSettings& s, bool panelsByDefault) 
         .uniform = false;
     params
         .addFloat("waves.scale", &s.build.scale, 2.0f, 0.25f, 8.0f,
-                  "seed units per metre: larger = shorter waves")
+                  "paper units per metre: larger = shorter waves")
         .uniform = false;
     params
         .addBool("waves.tileable", &s.tileable, false,

@@ -120,7 +120,7 @@ float waveTimePeriod(const Wave& wave) {
     return wavePhasePeriod(wave) / std::abs(wave.timeFrequency);
 }
 
-std::vector<Wave> seedWaves() {
+std::vector<Wave> paperWaves() {
     //     A      theta  omega phi  c     b     p
     return {Wave{0.10f, 45.0f, 1.0f, 1.0f, 0.0f, 0.0f, 2},
             Wave{0.05f, 30.0f, 1.0f, 1.0f, 1.0f, 0.0f, 1},
@@ -143,11 +143,12 @@ std::vector<Wave> choppyWaves() {
 }
 
 std::vector<Wave> poolWaves() {
-    // The seed's swell - its first two waves, snapped to the pool as waves.tileable would; its
-    // third, which carries almost all of the seed's height, is left out - and six ripples
-    // 0.57-0.65 m long from six directions about 60 degrees apart, so that their crests cross in
-    // cells rather than squares. Every wave vector is a whole number of periods across the 8 m
-    // pool at the scale of 2 (the pairs below), so the water tiles whatever waves.tileable says.
+    // The course paper's swell - its first two waves, snapped to the pool as waves.tileable would;
+    // its third, which carries almost all of the course paper's height, is left out - and six
+    // ripples 0.57-0.65 m long from six directions about 60 degrees apart, so that their crests
+    // cross in cells rather than squares. Every wave vector is a whole number of periods across the
+    // 8 m pool at the scale of 2 (the pairs below), so the water tiles whatever waves.tileable
+    // says.
     //     A      theta     omega    phi   c     b     p
     return {Wave{0.100f, 45.0f, 1.1107f, 1.0f, 0.0f, 0.0f, 2},      // (2, 2)
             Wave{0.050f, 26.565f, 0.8781f, 1.0f, 1.0f, 0.0f, 1},    // (2, 1)
@@ -160,13 +161,13 @@ std::vector<Wave> poolWaves() {
 }
 
 const std::vector<std::string>& wavePresetNames() {
-    static const std::vector<std::string> names{"seed", "calm", "choppy", "pool"};
+    static const std::vector<std::string> names{"paper", "calm", "choppy", "pool"};
     return names;
 }
 
 std::vector<Wave> wavePreset(const std::string& name) {
-    if (name == "seed") {
-        return seedWaves();
+    if (name == "paper") {
+        return paperWaves();
     }
     if (name == "calm") {
         return calmWaves();

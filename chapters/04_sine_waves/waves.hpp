@@ -1,18 +1,18 @@
-// Sine-wave superposition (chapter 04): one form that holds the seed's three waves exactly,
+// Sine-wave superposition (chapter 04): one form that holds the course paper's three waves exactly,
 // their ranges and means computed from the parameters, snapping to a tileable volume, and the
 // height volume that builds the waves into the turbulence (texel = mix(turbulence, waves)).
 //
-// One wave, in the seed's units (x, z in "seed units", t in seconds):
+// One wave, in the course paper's units (x, z in "paper units", t in seconds):
 //
 //   W(x, z, t) = A * (sin(u) + b)^p,   u = phi*t - omega*(cos(theta)*x + sin(theta)*z) + c
 //
 // A amplitude, theta direction (degrees), omega spatial frequency, phi time frequency, c phase,
 // b bias, p exponent. u is constant where phi*t = omega*(distance along theta), so crests travel
 // along theta at speed phi/omega. p is an integer >= 1, so (sin(u) + b)^p is defined for a
-// negative base too (no real pow of a negative number). The seed's waves are seedWaves().
+// negative base too (no real pow of a negative number). The course paper's waves are paperWaves().
 //
-// The world and the seed's units: pool metres x_m map to seed units by `scale` (x = scale*x_m).
-// The GLSL twin is shaders/04_sine_waves/waves.glsl.
+// The world and the course paper's units: pool metres x_m map to paper units by `scale` (x =
+// scale*x_m). The GLSL twin is shaders/04_sine_waves/waves.glsl.
 #pragma once
 
 #include <memory>
@@ -26,7 +26,7 @@ namespace water {
 struct Wave {
     float amplitude = 0.0f;         // A
     float directionDegrees = 0.0f;  // theta: crests travel along (cos theta, sin theta) in (x, z)
-    float spatialFrequency = 1.0f;  // omega, radians per seed unit
+    float spatialFrequency = 1.0f;  // omega, radians per paper unit
     float timeFrequency = 1.0f;     // phi, radians per second
     float phase = 0.0f;             // c, radians
     float bias = 0.0f;              // b, added to sin before the power
@@ -47,29 +47,30 @@ void checkWaves(const std::vector<Wave>& waves);
 
 // u of the formula above (radians).
 float wavePhase(const Wave& wave, float x, float z, float t);
-// W(x, z, t), x and z in seed units.
+// W(x, z, t), x and z in paper units.
 float waveHeight(const Wave& wave, float x, float z, float t);
 // Sum of waveHeight over the waves (0 for none).
 float waveSum(const std::vector<Wave>& waves, float x, float z, float t);
 
 // (sin(u) + b)^p repeats every pi in u when b = 0 and p is even (sin^2 = (1 - cos 2u) / 2),
-// else every 2 pi. The wavelength (seed units) and the period (seconds) follow from it;
+// else every 2 pi. The wavelength (paper units) and the period (seconds) follow from it;
 // they are infinite for omega = 0 or phi = 0.
 float wavePhasePeriod(const Wave& wave);
 float waveWavelength(const Wave& wave);
 float waveTimePeriod(const Wave& wave);
 
-// The seed's preset: W1 = 0.1*sin(t - 0.707x - 0.707z)^2, W2 = 0.05*sin(t - 0.866x - 0.5z + 1),
-// W3 = 0.05*(sin(t - x) + 2)^3.
-std::vector<Wave> seedWaves();
+// The course paper's preset: W1 = 0.1*sin(t - 0.707x - 0.707z)^2, W2 = 0.05*sin(t - 0.866x - 0.5z +
+// 1), W3 = 0.05*(sin(t - x) + 2)^3.
+std::vector<Wave> paperWaves();
 // Two long, low swells: a gentle surface.
 std::vector<Wave> calmWaves();
 // Six shorter waves from spread directions with sharpened crests ((sin + 1)^p): a rough sea.
 std::vector<Wave> choppyWaves();
-// A swimming pool's water: the seed's swell, lower, and short ripples from several directions,
-// tileable across the pool. No one wave carries more than a quarter of the height's variance.
+// A swimming pool's water: the course paper's swell, lower, and short ripples from several
+// directions, tileable across the pool. No one wave carries more than a quarter of the height's
+// variance.
 std::vector<Wave> poolWaves();
-// "seed", "calm", "choppy" (the choices of waves.preset; the first is the default).
+// "paper", "calm", "choppy", "pool" (the choices of waves.preset; the first is the default).
 const std::vector<std::string>& wavePresetNames();
 // The preset of that name; throws std::invalid_argument listing the names for any other.
 std::vector<Wave> wavePreset(const std::string& name);
@@ -115,7 +116,7 @@ float snapTimeFrequency(float timeFrequency);
 // all flat) the normalised wave term is 0.5.
 struct WaveVolumeParams {
     float poolWidth = 8.0f;  // L, metres: the volume spans the pool once
-    float scale = 1.0f;      // seed units per metre
+    float scale = 1.0f;      // paper units per metre
     float weight = 0.5f;     // 0 = turbulence only, 1 = waves only
 };
 
@@ -174,7 +175,7 @@ float waveVolumeMean(const std::vector<Wave>& waves, const WaveVolumeParams& par
 // The measured mean of a volume's values (summed in double), e.g. of the turbulence.
 float volumeMean(const NoiseVolume& volume);
 
-// The height scale (world metres per seed-unit of wave sum) that the wave part of the volume
+// The height scale (world metres per paper-unit of wave sum) that the wave part of the volume
 // has once the chapter draws heights as height*(value - mean): height*weight/(max - min) (0 when
 // max == min). This is what analyticWaveNormal's heightScale is for the volume's waves.
 float waveVolumeHeightScale(const std::vector<Wave>& waves, const WaveVolumeParams& params,

@@ -2,7 +2,7 @@
 //
 // A surface y = h(x, z) has the (unnormalised) upward normal (-dh/dx, 1, -dh/dz): the three
 // estimates differ only in how they take the two slopes from samples of h a step apart.
-//   threePoint (the seed's): T = (ex, h(x+ex, z) - h, 0), B = (0, h(x, z+ez) - h, ez),
+//   threePoint (the course paper's): T = (ex, h(x+ex, z) - h, 0), B = (0, h(x, z+ez) - h, ez),
 //       N = normalize(cross(B, T)) = normalize(-(h(x+ex, z) - h)/ex, 1, -(h(x, z+ez) - h)/ez).
 //       Forward differences: first order in the step, and exactly the central slope half a
 //       step further on (the x slope at x + ex/2, the z slope at z + ez/2).

@@ -1,6 +1,6 @@
 // Chapter 05 - Normals from the height field, and sun glints on the waves
 //
-// The surface normal estimated from chapter 04's heights - the seed's three points, central
+// The surface normal estimated from chapter 04's heights - the course paper's three points, central
 // differences, the exact normal - and the water lit by the sun with chapter 01's ADS terms.
 //
 // Read with: docs/05_wave_normals.md

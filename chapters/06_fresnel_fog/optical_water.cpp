@@ -37,9 +37,10 @@ void OpticalWater::declare(Params& params) {
     params.setDefault("normals.strength", "1");
     params.addFloat("water.ior", &ior_, kIorWater, 1.0f, 2.5f,
                     "index of refraction n of the water (air is 1)");
-    params.addChoice("distortion.model", &distortionModel_, {"projective", "textbook"},
-                     DistortionModel::Projective,
-                     "move the lookups with the normal, or the floor's texture (the seed's)");
+    params.addChoice(
+        "distortion.model", &distortionModel_, {"projective", "textbook"},
+        DistortionModel::Projective,
+        "move the lookups with the normal, or the floor's texture (the course paper's)");
     params.addFloat("distortion.strength", &distortion_, 0.04f, 0.0f, 0.2f,
                     "how far the lookups move per unit of tilt (screen widths)");
     params.addBool("distortion.fade", &fade_, true,
@@ -53,7 +54,8 @@ void OpticalWater::declare(Params& params) {
     params.addBool("fresnel.plot", &plot_, true, "plot F against the view angle").uniform = false;
     params.addChoice("fog.model", &fogModel_, {"off", "linear", "exp", "exp2"}, FogModel::Exp2,
                      "fog in the air: none, linear, exp(-d density), exp(-(d density)^2)");
-    params.addColor("fog.color", &fogColor_, {0.78f, 0.74f, 0.88f}, "the seed's light purple");
+    params.addColor("fog.color", &fogColor_, {0.78f, 0.74f, 0.88f},
+                    "the course paper's light purple");
     params.addFloat("fog.start", &fogStart_, 10.0f, 0.0f, 200.0f, "linear: clear up to (m)");
     params.addFloat("fog.end", &fogEnd_, 60.0f, 0.0f, 200.0f, "linear: all fog from (m)");
     params.addFloat("fog.density", &fogDensity_, 0.03f, 0.0f, 0.5f, "exp, exp2: per metre");

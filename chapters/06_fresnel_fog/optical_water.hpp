@@ -1,4 +1,4 @@
-// Chapter 06's lesson on the GPU, the seed's section 5 on chapter 05's lit waves:
+// Chapter 06's lesson on the GPU, the course paper's section 5 on chapter 05's lit waves:
 //   distortion: the reflection and refraction lookups move with the wave normal, except where
 //               the refraction would show an object in front of the surface (its depth says);
 //   Fresnel:    color = F * reflection + (1 - F) * refraction, F from water.ior by the view

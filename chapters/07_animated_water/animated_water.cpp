@@ -16,8 +16,8 @@ std::vector<CameraView> AnimatedWater::views() {
 void AnimatedWater::declare(Params& params) {
     OpticalWater::declare(params);
     params.setDefault("fresnel.plot", "off");
-    // A swimming pool's water (waves.cpp, poolWaves): the seed's swell and ripples from several
-    // directions, whose light gathers in a network on the floor.
+    // A swimming pool's water (waves.cpp, poolWaves): the course paper's swell and ripples from
+    // several directions, whose light gathers in a network on the floor.
     params.setDefault("waves.preset", "pool");
     params
         .addFloat("animation.speed", &speed_, 1.0f, 0.0f, 4.0f,

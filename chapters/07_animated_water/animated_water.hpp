@@ -1,4 +1,4 @@
-// Chapter 07's lesson on the GPU, the seed's section 6 on chapter 06's water:
+// Chapter 07's lesson on the GPU, the course paper's section 6 on chapter 06's water:
 //   animation:  the volume's third axis is time, so the slice follows the clock times
 //               animation.speed, and the volume loops seamlessly (every phi a whole number);
 //   light:      under water the sun comes through the moving surface, bent by its normal where

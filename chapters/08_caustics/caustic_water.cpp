@@ -23,11 +23,11 @@ std::vector<CameraView> CausticWater::views() {
 void CausticWater::declare(Params& params) {
     AnimatedWater::declare(params);
     params.addChoice("caustics.model", &model_, {"bands", "photons"}, CausticsModel::Photons,
-                     "the seed's light bands, or light gathered along refracted rays");
+                     "the course paper's light bands, or light gathered along refracted rays");
     params.addFloat("caustics.frequency", &frequency_, 8.0f, 1.0f, 32.0f,
                     "bands: w, the frequency of the pattern (the lookup at w p)");
     params.addFloat("caustics.sharpness", &sharpness_, 4.0f, 1.0f, 16.0f,
-                    "bands: the seed's strength; larger = thinner bands");
+                    "bands: the course paper's strength; larger = thinner bands");
     params.addFloat("caustics.intensity", &intensity_, 1.0f, 0.0f, 2.0f,
                     "bands: how much light they add; photons: 1 the light gathered as it is, 0 "
                     "flat water's even light");

@@ -1,4 +1,4 @@
-// Chapter 08's lesson on the GPU, the seed's sections 7 and 8: caustics on what lies under
+// Chapter 08's lesson on the GPU, the course paper's sections 7 and 8: caustics on what lies under
 // chapter 07's water, in two models (caustics.model),
 //   bands:   lightBand = (1 - |sin(2 pi noise(w p))|)^sharpness, w = 8, sharpness 4, looked up
 //            where the refracted sun ray through the point meets the moving surface;

@@ -1,7 +1,7 @@
 // Caustics on the pool floor, two ways. The C++ twin of shaders/08_caustics/caustics.glsl (tested
 // against it in tests/gl/test_parity_caustics.cpp); chapter 08 teaches both.
 //
-// 1. The seed's light bands: a noise value n looked up at a point turned into bright lines,
+// 1. The course paper's light bands: a noise value n looked up at a point turned into bright lines,
 //      lightBand(n) = (1 - |sin(2 pi n)|)^sharpness,
 //    bright (1) where n is a multiple of 1/2, dark in between. They only look like caustics:
 //    nothing in them follows from the shape of the surface.
@@ -25,16 +25,16 @@
 
 namespace water {
 
-// The seed's constants: the lookup frequency w = 8 and the band sharpness ("strength") 4.
-constexpr float kSeedBandFrequency = 8.0f;
-constexpr float kSeedBandSharpness = 4.0f;
+// The course paper's constants: the lookup frequency w = 8 and the band sharpness ("strength") 4.
+constexpr float kPaperBandFrequency = 8.0f;
+constexpr float kPaperBandSharpness = 4.0f;
 
 // (1 - |sin(2 pi noise)|)^sharpness for an already-sampled noise value: 1 at noise 0 and 0.5,
 // 0 at 0.25. A larger sharpness gives thinner bands (lightBandHalfMaxWidth).
 float lightBand(float noise, float sharpness);
 
 // The full width at half maximum of one band, in units of the noise value:
-// asin(1 - 2^(-1/sharpness)) / pi. 1/6 at sharpness 1, 0.0509 at the seed's 4, 0.0264 at 8.
+// asin(1 - 2^(-1/sharpness)) / pi. 1/6 at sharpness 1, 0.0509 at the course paper's 4, 0.0264 at 8.
 float lightBandHalfMaxWidth(float sharpness);
 
 // Where the noise is looked up for the bands: the surface point's (x, z), the point where the

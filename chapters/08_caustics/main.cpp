@@ -1,6 +1,6 @@
 // Chapter 08 - Caustics, and the complete scene
 //
-// Caustics on what lies under the water - the seed's light bands, and light gathered along
+// Caustics on what lies under the water - the course paper's light bands, and light gathered along
 // refracted rays - and every technique of the course together, with a dive through the surface.
 //
 // Read with: docs/08_caustics.md
@@ -17,7 +17,8 @@ class Caustics final : public water::CausticWater {
     water::ChapterInfo info() const override {
         return {"08_caustics",
                 "08 Caustics",
-                "Caustics - the seed's light bands and light gathered along refracted rays - and "
+                "Caustics - the course paper's light bands and light gathered along refracted rays "
+                "- and "
                 "the complete scene, above and below.",
                 views(),
                 {},

@@ -5,7 +5,7 @@
 //
 //   W(x, z, t) = A * (sin(u) + b)^p,   u = phi*t - omega*(cos(theta)*x + sin(theta)*z) + c
 //
-// x, z in the seed's units (pool metres times the scale), t in seconds; crests travel along
+// x, z in the course paper's units (pool metres times the scale), t in seconds; crests travel along
 // theta. p is an integer >= 1: the power is repeated multiplication, defined for a negative base.
 
 const int kMaxWaves = 8;

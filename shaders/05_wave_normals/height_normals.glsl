@@ -22,7 +22,7 @@ vec2 volumeWorldStep(sampler3D volume, HeightVolume field, float stepTexels) {
     return stepTexels * field.poolWidth / vec2(textureSize(volume, 0).xy);
 }
 
-// The seed's three points: T = (ex, h(x+ex, z) - h, 0), B = (0, h(x, z+ez) - h, ez),
+// The course paper's three points: T = (ex, h(x+ex, z) - h, 0), B = (0, h(x, z+ez) - h, ez),
 // N = normalize(cross(B, T)), which points up. First order; centred half a step further on.
 vec3 volumeThreePointNormal(sampler3D volume, HeightVolume field, vec2 xz, float stepTexels) {
     vec2 e = volumeWorldStep(volume, field, stepTexels);

@@ -20,8 +20,8 @@
 uniform HeightVolume field;        // the volume as heights in metres (normals.strength applied)
 uniform Wave waveList[kMaxWaves];  // the waves as built (for the exact normal)
 uniform int waveCount;
-uniform float waveScale;           // seed units per metre
-uniform float waveHeightScale;     // metres per seed unit in the heights the normals see
+uniform float waveScale;           // paper units per metre
+uniform float waveHeightScale;     // metres per paper unit in the heights the normals see
 uniform float time;
 
 // The exact normal of the waves alone (normals.method=analytic, and the error view's reference).

@@ -1,4 +1,4 @@
-// What the air and the water between the eye and a point do to its colour: the seed's fog in
+// What the air and the water between the eye and a point do to its colour: the course paper's fog in
 // the air (fog.*), a denser fog or per-channel Beer-Lambert absorption in the water
 // (underwater.*). Included by this chapter's scene, sky and water shaders.
 #include "02_reflection_refraction/params.glsl"

@@ -17,7 +17,7 @@ uniform FresnelParams fresnel;
 
 struct FogParams {
     int model;        // 0 off, 1 linear, 2 exp, 3 exp2: air along the view
-    vec3 color;       // the seed's light purple
+    vec3 color;       // the course paper's light purple
     float start;      // linear: no fog before this distance (metres)
     float end;        // linear: all fog from this distance
     float density;    // exp, exp2: per metre

@@ -1,5 +1,5 @@
 #version 330 core
-// The pool's solids seen through air and water: fog along the view, and the seed's textbook
+// The pool's solids seen through air and water: fog along the view, and the course paper's textbook
 // distortion of the floor as an alternative to the projective one. This chapter's steps first,
 // then chapter 02's scene (02_reflection_refraction/scene.frag lists the steps).
 #include "02_reflection_refraction/scene_surface.glsl"

@@ -1,5 +1,5 @@
 #version 330 core
-// The sky, fading into the seed's light purple fog below fog.skyHeight, which hides the sky
+// The sky, fading into the course paper's light purple fog below fog.skyHeight, which hides the sky
 // box's horizon. The sky is seen only through air. This chapter's step, then chapter 02's sky.
 #include "06_fresnel_fog/atmosphere.glsl"
 

@@ -1,5 +1,5 @@
 #version 330 core
-// Chapter 05's lit water, now with the seed's section 5: the reflection and refraction lookups
+// Chapter 05's lit water, now with the course paper's section 5: the reflection and refraction lookups
 // move with the wave normal (distortion), they are mixed by the Fresnel weight F of the view
 // angle instead of a fixed share, F = F0 + (1 - F0)(1 - cos)^5 with F0 from water.ior, and the
 // air or water between the camera and the surface fogs it. The heights, and so the normals,

@@ -3,7 +3,7 @@
 // the corners turn from +x towards +z.
 #include "07_animated_water/underwater_light.glsl"
 
-// The seed's bands for an already-sampled noise value: (1 - |sin(2 pi n)|)^sharpness.
+// The course paper's bands for an already-sampled noise value: (1 - |sin(2 pi n)|)^sharpness.
 float lightBand(float noise, float sharpness) {
     float s = abs(sin(6.28318530718 * noise));
     return pow(max(1.0 - s, 0.0), sharpness);

@@ -2,7 +2,7 @@
 // The pool's solids with everything before (chapter 06's fog and distortion, chapter 07's sun
 // under the waves), and now caustics on what lies under the water: the light that the moving
 // surface gathers and spreads. Two models (caustics.model):
-//   bands:   the seed's (1 - |sin(2 pi noise(w p))|)^sharpness, looked up where the refracted
+//   bands:   the course paper's (1 - |sin(2 pi noise(w p))|)^sharpness, looked up where the refracted
 //            sun ray through the point meets the surface, so the bands bend with the waves;
 //   photons: the surface's light projected along the refracted rays onto the floor (the
 //            caustics pass, caustics.vert / caustics.frag), read where this point's light lands.
@@ -49,7 +49,7 @@ vec3 sunLightAt(vec3 worldPosition, vec3 normal, out vec3 toSun) {
 }
 #endif
 
-// The seed's bands, added on what lies under the water, in the light that reaches it.
+// The course paper's bands, added on what lies under the water, in the light that reaches it.
 // Compiled only into the passes that look at the water's side (WATER_SIDE) and with the bands:
 // nothing in the air has caustics, and the photons' light is in sunLightAt.
 #ifndef SCENE_EXTRA_LIGHT

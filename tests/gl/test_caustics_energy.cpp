@@ -118,7 +118,7 @@ TEST_CASE(
     const NoiseSize size{32, 32, 32};
     const RandomLattice lattice(size, 42);
     NoiseTexture texture;
-    const WaveSliceMixer mixer(size, seedWaves(), WaveVolumeParams{8.0f, 2.0f, 0.75f});
+    const WaveSliceMixer mixer(size, paperWaves(), WaveVolumeParams{8.0f, 2.0f, 0.75f});
     texture.build(lattice, 8, [&](int z, float* slice) { mixer.mix(z, slice); });
 
     // The flat surface: every ray bends the same way, and all the light of the pool's 8 x 8 m

@@ -18,10 +18,10 @@ using namespace water;
 TEST_CASE("floating: the CPU's windows see the heights the GPU's texture holds", "[gl][floating]") {
     test::requireGlContext();
     // The chapters' pipeline at 32^3: the lattice's turbulence streamed into the texture, mixed
-    // with the seed's waves on the way, and the windows around two objects kept on the CPU.
+    // with the course paper's waves on the way, and the windows around two objects kept on the CPU.
     const NoiseSize size{32, 32, 32};
     const RandomLattice lattice(size, 42);
-    const WaveSliceMixer mixer(size, seedWaves(), WaveVolumeParams{8.0f, 2.0f, 0.75f});
+    const WaveSliceMixer mixer(size, paperWaves(), WaveVolumeParams{8.0f, 2.0f, 0.75f});
     const std::vector<glm::vec2> centres = {{-2.5f, 2.4f}, {3.7f, -3.8f}};  // one at the edge
     // noise.tiles: the volume once across the pool, or twice (the window lies elsewhere in it).
     const float tiles = GENERATE(1.0f, 2.0f);

@@ -15,7 +15,7 @@ using namespace water;
 
 TEST_CASE("GLSL light bands match C++", "[parity][caustics]") {
     std::vector<glm::vec4> input;  // (noise, sharpness, x, z)
-    for (float sharpness : {1.0f, kSeedBandSharpness, 8.0f}) {
+    for (float sharpness : {1.0f, kPaperBandSharpness, 8.0f}) {
         for (int i = 0; i <= 400; ++i) {
             const float noise = -1.0f + 0.005f * static_cast<float>(i);
             input.emplace_back(noise, sharpness, 0.37f * noise, -0.6f * noise);

@@ -18,11 +18,11 @@ using namespace water;
 
 namespace {
 
-// The seed's waves in turbulence, 32 x 32 x 16 (weight 0.5).
+// The course paper's waves in turbulence, 32 x 32 x 16 (weight 0.5).
 NoiseVolume heightVolume() {
     const NoiseVolume turbulence = turbulenceVolume(NoiseSize{32, 32, 16}, 42, 8);
     NoiseVolume volume;
-    fillWaveVolume(turbulence, seedWaves(), WaveVolumeParams{8.0f, 1.0f, 0.5f}, volume);
+    fillWaveVolume(turbulence, paperWaves(), WaveVolumeParams{8.0f, 1.0f, 0.5f}, volume);
     return volume;
 }
 

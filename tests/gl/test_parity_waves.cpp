@@ -43,7 +43,7 @@ void setWaves(const Program& program, const std::vector<Wave>& waves) {
 
 const char* kDeclarations = "uniform Wave testWaves[kMaxWaves];\nuniform int testWaveCount;\n";
 
-// Points (x, z, t) across the pool (8 m, seed units up to +-6 with scale 1.5) and a loop of time.
+// Points (x, z, t) across the pool (8 m, paper units up to +-6 with scale 1.5) and a loop of time.
 std::vector<glm::vec4> samplePoints() {
     std::vector<glm::vec4> points;
     for (int i = 0; i < 16; ++i) {
@@ -95,8 +95,8 @@ TEST_CASE("GLSL wave phase, height and sum match C++", "[parity][waves]") {
     const auto two = test::evaluateGlsl(
         "04_sine_waves/waves.glsl", "result.x = waveSum(testWaves, 2, in0.xy, in0.z);",
         {{{0.3f, -1.0f, 2.0f, 0.0f}}}, kDeclarations,
-        [&](const Program& program, int) { setWaves(program, seedWaves()); });
-    const std::vector<Wave> seed = seedWaves();
+        [&](const Program& program, int) { setWaves(program, paperWaves()); });
+    const std::vector<Wave> seed = paperWaves();
     const std::vector<Wave> firstTwo(seed.begin(), seed.begin() + 2);
     CHECK(two[0].x == Approx(waveSum(firstTwo, 0.3f, -1.0f, 2.0f)).margin(1e-6));
 }

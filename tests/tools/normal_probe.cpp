@@ -1,8 +1,8 @@
 // normal_probe IMAGE.png METHOD X,Z...
 // Checks chapter 05's normal view (normals.view=normals, colour = n / 2 + 1/2) against the C++
 // twins: it builds the chapter's default height volume on the CPU exactly as the chapter does
-// (noise 256^3, seed 42, zoom 32; the seed's waves at scale 2 and weight 0.75; t = 2 s), finds
-// where each pool point (X, Z) lies in the image of the view "top" (the same Camera as the
+// (noise 256^3, seed 42, zoom 32; the course paper's waves at scale 2 and weight 0.75; t = 2 s),
+// finds where each pool point (X, Z) lies in the image of the view "top" (the same Camera as the
 // chapter), decodes the pixel's colour into a normal and compares it with
 // volumeThreePointNormal or volumeCentralNormal (METHOD threePoint|central) at that point, with
 // the chapter's step (1 texel) and height scale (waves.height 0.25 x normals.strength 4).
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         const float time = 2.0f;
         const water::NoiseVolume random = water::randomVolume({256, 256, 256}, 42);
         const water::NoiseVolume turbulence = water::turbulenceVolume(random, 32);
-        std::vector<water::Wave> waves = water::seedWaves();
+        std::vector<water::Wave> waves = water::paperWaves();
         for (water::Wave& w : waves) {
             w.timeFrequency = water::snapTimeFrequency(w.timeFrequency);
         }

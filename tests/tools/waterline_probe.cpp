@@ -3,9 +3,9 @@
 // with --view surface --time 2 --set float.model=follow --set fresnel.view=weight (the water as
 // grey, the ball in its colour), the column through the ball's centre shows the ball down to
 // its waterline, then the water in front of it. This tool rebuilds what the chapter computes on
-// the CPU with the chapter's defaults (noise 256^3, seed 42, zoom 32; the seed's waves at scale
-// 2, weight 0.75, waves.height 0.25; the ball: radius 0.3 m, density 500, at (-2.5, 2.4)), finds
-// where in that column a camera ray first meets the ball and first meets the water before the
+// the CPU with the chapter's defaults (noise 256^3, seed 42, zoom 32; the course paper's waves at
+// scale 2, weight 0.75, waves.height 0.25; the ball: radius 0.3 m, density 500, at (-2.5, 2.4)),
+// finds where in that column a camera ray first meets the ball and first meets the water before the
 // ball, and requires the ball's top row within 1 pixel and its change from ball to water within
 // 2 there.
 #include "chapters/03_noise/fast_noise.hpp"

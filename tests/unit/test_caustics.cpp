@@ -1,5 +1,5 @@
-// The seed's light bands and refracted-light caustics: hand-made cases and an energy test on a
-// CPU grid of surface cells (the oracle for chapter 08's GL pass).
+// The course paper's light bands and refracted-light caustics: hand-made cases and an energy test
+// on a CPU grid of surface cells (the oracle for chapter 08's GL pass).
 #include "chapters/08_caustics/caustics.hpp"
 
 #include "chapters/06_fresnel_fog/optics.hpp"
@@ -15,7 +15,7 @@
 
 using namespace water;
 
-TEST_CASE("the seed's light band at chosen noise values", "[caustics]") {
+TEST_CASE("the course paper's light band at chosen noise values", "[caustics]") {
     CHECK(lightBand(0.0f, 4.0f) == 1.0f);
     CHECK(lightBand(0.25f, 4.0f) == Approx(0.0f).margin(1e-12));  // |sin(pi/2)| = 1
     CHECK(lightBand(0.5f, 4.0f) == Approx(1.0f).margin(1e-6));    // sin(pi) = 0
@@ -57,7 +57,7 @@ TEST_CASE("a larger sharpness gives thinner bands", "[caustics]") {
 }
 
 TEST_CASE("the band lookup scales the position by w, and bands add with a clamp", "[caustics]") {
-    const glm::vec2 p = bandLookupPosition({0.3f, -0.2f}, kSeedBandFrequency);
+    const glm::vec2 p = bandLookupPosition({0.3f, -0.2f}, kPaperBandFrequency);
     CHECK(p.x == Approx(2.4f));
     CHECK(p.y == Approx(-1.6f));
     // (0.5, 0.6, 0.95) + 0.5 * 0.4 * (1, 0.9, 0.8) = (0.7, 0.78, 1.11), the last clamped to 1.

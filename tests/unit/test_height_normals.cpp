@@ -1,6 +1,6 @@
-// Normals from a height field (chapters/05_wave_normals/height_normals.hpp): the seed's three-point
-// estimate, central differences and the analytic wave normal, with their error orders measured on a
-// sine wave whose normal is known, and the textbook's flipped z tilt shown failing.
+// Normals from a height field (chapters/05_wave_normals/height_normals.hpp): the course paper's
+// three-point estimate, central differences and the analytic wave normal, with their error orders
+// measured on a sine wave whose normal is known, and the textbook's flipped z tilt shown failing.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -99,11 +99,11 @@ TEST_CASE("analytic wave normal: by hand, and against tiny central differences",
     CHECK(glm::length(analyticWaveNormal({slower}, 0, 0, 0, 1.0f, 2.0f) -
                       glm::normalize(glm::vec3(0.6f, 1.0f, 0.0f))) < 1e-6f);
     // A flat crest: W3 at its crest (t - x = pi/2) has zero slope.
-    CHECK(glm::length(analyticWaveNormal({seedWaves()[2]}, 0, 0, kPi / 2, 1, 1) -
+    CHECK(glm::length(analyticWaveNormal({paperWaves()[2]}, 0, 0, kPi / 2, 1, 1) -
                       glm::vec3(0, 1, 0)) < 1e-6f);
 
-    // The seed's sum, heights scaled 0.3 and x' = 1.7 x: matches a fine central difference.
-    const std::vector<Wave> seed = seedWaves();
+    // The course paper's sum, heights scaled 0.3 and x' = 1.7 x: matches a fine central difference.
+    const std::vector<Wave> seed = paperWaves();
     const float heightScale = 0.3f, scale = 1.7f;
     for (float x : {-2.0f, 0.1f, 1.3f}) {
         for (float z : {-0.7f, 0.9f}) {
@@ -196,7 +196,7 @@ TEST_CASE("normals of a height volume approach the analytic wave normal", "[norm
     const NoiseVolume turbulence = turbulenceVolume(NoiseSize{64, 64, 16}, 1, 4);
     const WaveVolumeParams params{8.0f, 1.0f, 1.0f};
     std::vector<Wave> waves;
-    for (const Wave& w : seedWaves()) {
+    for (const Wave& w : paperWaves()) {
         waves.push_back(snapToTile(w, params.poolWidth, params.scale).wave);
     }
     NoiseVolume volume;

@@ -131,7 +131,7 @@ TEST_CASE("params: onChange runs when the value is set, so a later --set wins", 
     int preset = 0;
     float amplitude = 0.0f;
     params.addFloat("wave.amplitude", &amplitude, 0.1f, 0.0f, 1.0f, "A");
-    params.addChoice("wave.preset", &preset, {"seed", "calm"}, 0, "preset").onChange = [&] {
+    params.addChoice("wave.preset", &preset, {"paper", "calm"}, 0, "preset").onChange = [&] {
         amplitude = preset == 1 ? 0.02f : 0.1f;
     };
     // Declaring does not call it: the defaults stand as declared.

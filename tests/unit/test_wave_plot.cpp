@@ -7,7 +7,7 @@ using namespace water;
 using Approx = Catch::Detail::Approx;
 
 TEST_CASE("wave plot: each wave along z = 0 and their sum", "[waves][plot]") {
-    const std::vector<Wave> waves = seedWaves();
+    const std::vector<Wave> waves = paperWaves();
     const float poolWidth = 8.0f, scale = 2.0f, t = 1.25f;
     const auto series = superpositionSeries(waves, poolWidth, scale, t, 9);
     REQUIRE(series.size() == waves.size() + 1);
@@ -28,7 +28,7 @@ TEST_CASE("wave plot: each wave along z = 0 and their sum", "[waves][plot]") {
 }
 
 TEST_CASE("wave plot: the frame fits the image's top right and every curve", "[waves][plot]") {
-    const std::vector<Wave> waves = seedWaves();
+    const std::vector<Wave> waves = paperWaves();
     const PlotFrame f = superpositionFrame(1280, 720, waves, 8.0f);
     CHECK(f.left > 640.0f);  // the right half
     CHECK(f.left + f.width < 1280.0f);

@@ -8,11 +8,11 @@
 
 using namespace water;
 
-TEST_CASE("wave settings: the seed's waves by default, the rest zero", "[waves][params]") {
+TEST_CASE("wave settings: the course paper's waves by default, the rest zero", "[waves][params]") {
     Params params;
     WaveSettings s;
     declareWaveSettings(params, s, /*panelsByDefault=*/false);
-    const std::vector<Wave> seed = seedWaves();
+    const std::vector<Wave> seed = paperWaves();
     REQUIRE(s.count == static_cast<int>(seed.size()));
     for (std::size_t i = 0; i < seed.size(); ++i) {
         CHECK(s.waves[i].amplitude == seed[i].amplitude);

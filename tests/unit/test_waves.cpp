@@ -1,6 +1,6 @@
-// The sine waves of chapter 04 (chapters/04_sine_waves/waves.hpp): the seed's three waves read
-// exactly, ranges and means computed from the parameters, periods, tiling, and the height volume
-// against its literal reference (tests/waves_reference.hpp).
+// The sine waves of chapter 04 (chapters/04_sine_waves/waves.hpp): the course paper's three waves
+// read exactly, ranges and means computed from the parameters, periods, tiling, and the height
+// volume against its literal reference (tests/waves_reference.hpp).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -49,8 +49,8 @@ Steps neighbourSteps(const NoiseVolume& v) {
 
 }  // namespace
 
-TEST_CASE("the seed's waves read exactly: crests, troughs and sampled values", "[waves]") {
-    const std::vector<Wave> seed = seedWaves();
+TEST_CASE("the course paper's waves read exactly: crests, troughs and sampled values", "[waves]") {
+    const std::vector<Wave> seed = paperWaves();
     REQUIRE(seed.size() == 3);
     const Wave &w1 = seed[0], &w2 = seed[1], &w3 = seed[2];
     // W1 = 0.1 sin^2(t - 0.707x - 0.707z): at the origin sin^2(pi/2) = 1 at t = pi/2, 0 at t = 0.
@@ -90,10 +90,10 @@ TEST_CASE("crests travel along theta at speed phi / omega", "[waves]") {
 }
 
 TEST_CASE(
-    "the seed's ranges come from the parameters: W1 [0,0.1], W2 [-0.05,0.05], "
+    "the course paper's ranges come from the parameters: W1 [0,0.1], W2 [-0.05,0.05], "
     "W3 [0.05,1.35], sum [0,1.5]",
     "[waves]") {
-    const std::vector<Wave> seed = seedWaves();
+    const std::vector<Wave> seed = paperWaves();
     const WaveRange r1 = waveRange(seed[0]), r2 = waveRange(seed[1]), r3 = waveRange(seed[2]);
     CHECK(r1.min == Approx(0.0f).margin(1e-7));
     CHECK(r1.max == Approx(0.1f));
@@ -146,7 +146,7 @@ TEST_CASE("waveRange holds for even and odd p, negative A, b inside and outside 
 }
 
 TEST_CASE("means: W1 0.05, W2 0, W3 0.55, analytic against a numeric average", "[waves]") {
-    const std::vector<Wave> seed = seedWaves();
+    const std::vector<Wave> seed = paperWaves();
     // E[sin^2] = 1/2; E[(s + 2)^3] = 8 + 6 E[s^2] = 11.
     CHECK(waveMean(seed[0]) == Approx(0.05f));
     CHECK(waveMean(seed[1]) == Approx(0.0f).margin(1e-7));
@@ -173,7 +173,7 @@ TEST_CASE("means: W1 0.05, W2 0, W3 0.55, analytic against a numeric average", "
 
 TEST_CASE("every seed wave repeats in t every 2 pi, W1 every pi; W1's wavelength is pi",
           "[waves]") {
-    const std::vector<Wave> seed = seedWaves();
+    const std::vector<Wave> seed = paperWaves();
     for (const Wave& w : seed) {
         CHECK(waveTimePeriod(w) == Approx(w.exponent == 2 ? kPi : 2 * kPi));
         for (float x : {-1.0f, 0.3f, 2.0f}) {
@@ -203,7 +203,7 @@ TEST_CASE("every seed wave repeats in t every 2 pi, W1 every pi; W1's wavelength
 TEST_CASE("presets: seed first, each valid, looked up by name", "[waves]") {
     const auto& names = wavePresetNames();
     REQUIRE(names.size() >= 3);
-    CHECK(names.front() == "seed");
+    CHECK(names.front() == "paper");
     for (const std::string& name : names) {
         const std::vector<Wave> waves = wavePreset(name);
         INFO(name);
@@ -215,12 +215,12 @@ TEST_CASE("presets: seed first, each valid, looked up by name", "[waves]") {
             CHECK(snapTimeFrequency(w.timeFrequency) == w.timeFrequency);
         }
     }
-    CHECK(wavePreset("seed")[2].exponent == 3);
+    CHECK(wavePreset("paper")[2].exponent == 3);
     CHECK(wavePreset("calm").size() != wavePreset("choppy").size());
     // Calm is lower and longer than choppy.
     CHECK(waveSumRange(calmWaves()).max - waveSumRange(calmWaves()).min <
           waveSumRange(choppyWaves()).max - waveSumRange(choppyWaves()).min);
-    CHECK_THROWS_WITH(wavePreset("stormy"), Catch::Contains("seed|calm|choppy|pool"));
+    CHECK_THROWS_WITH(wavePreset("stormy"), Catch::Contains("paper|calm|choppy|pool"));
 }
 
 TEST_CASE("checkWave refuses exponents below 1 and non-finite values", "[waves]") {
@@ -233,10 +233,11 @@ TEST_CASE("checkWave refuses exponents below 1 and non-finite values", "[waves]"
                       Catch::Contains("at most 8"));
 }
 
-TEST_CASE("snapToTile: the seed's W2 (ratio sqrt 3) tiles over the pool only after snapping",
-          "[waves]") {
+TEST_CASE(
+    "snapToTile: the course paper's W2 (ratio sqrt 3) tiles over the pool only after snapping",
+    "[waves]") {
     const float L = 8.0f, scale = 1.0f;
-    const Wave w2 = seedWaves()[1];
+    const Wave w2 = paperWaves()[1];
     // A height at pool point (x, z) metres.
     auto at = [&](const Wave& w, float x, float z) {
         return waveHeight(w, scale * x, scale * z, 0.7f);
@@ -267,12 +268,12 @@ TEST_CASE("snapToTile: the seed's W2 (ratio sqrt 3) tiles over the pool only aft
     CHECK(tiled.wave.exponent == w2.exponent);
 
     // W3 along x: 8 / 2 pi = 1.27 cycles -> 1, omega = 2 pi / 8. With scale 2: 2.55 -> 3.
-    const TiledWave w3 = snapToTile(seedWaves()[2], L, 1.0f);
+    const TiledWave w3 = snapToTile(paperWaves()[2], L, 1.0f);
     CHECK(w3.cyclesX == 1);
     CHECK(w3.cyclesZ == 0);
     CHECK(w3.wave.directionDegrees == Approx(0.0f).margin(1e-6));
     CHECK(w3.wave.spatialFrequency == Approx(2 * kPi / 8));
-    CHECK(snapToTile(seedWaves()[2], L, 2.0f).cyclesX == 3);
+    CHECK(snapToTile(paperWaves()[2], L, 2.0f).cyclesX == 3);
     // Directions come back in [0, 360): a wave towards -z.
     const TiledWave south = snapToTile(makeWave(1, 270, 2, 1, 0, 0, 1), L, 1.0f);
     CHECK(south.cyclesZ == -3);
@@ -293,8 +294,8 @@ TEST_CASE("snapToTile never makes a moving wave flat; snapTimeFrequency gives in
     CHECK(still.cyclesX == 0);
     CHECK(still.cyclesZ == 0);
     CHECK(still.wave.spatialFrequency == 0.0f);
-    CHECK_THROWS(snapToTile(seedWaves()[0], 0.0f, 1.0f));
-    CHECK_THROWS(snapToTile(seedWaves()[0], 8.0f, -1.0f));
+    CHECK_THROWS(snapToTile(paperWaves()[0], 0.0f, 1.0f));
+    CHECK_THROWS(snapToTile(paperWaves()[0], 8.0f, -1.0f));
 
     CHECK(snapTimeFrequency(1.0f) == 1.0f);
     CHECK(snapTimeFrequency(1.4f) == 1.0f);
@@ -347,7 +348,7 @@ TEST_CASE("fillWaveVolume agrees with the literal reference within 1e-5", "[wave
 
 TEST_CASE("fillWaveVolume: weight 0 and 1, in place, threads, reused storage", "[waves][volume]") {
     const NoiseVolume turbulence = turbulenceVolume(NoiseSize{16, 16, 16}, 3, 4);
-    const std::vector<Wave> seed = seedWaves();
+    const std::vector<Wave> seed = paperWaves();
     NoiseVolume out;
     fillWaveVolume(turbulence, seed, WaveVolumeParams{8.0f, 1.0f, 0.0f}, out);
     CHECK(out.values == turbulence.values);
@@ -399,7 +400,7 @@ TEST_CASE("the volume loops in time: slices D-1 and 0 are neighbours", "[waves][
         }
     }
     // A fractional phi breaks the loop: the jump at the wrap is many neighbouring steps.
-    std::vector<Wave> slow = seedWaves();
+    std::vector<Wave> slow = paperWaves();
     for (Wave& w : slow) {
         w.timeFrequency = 1.5f;
     }
@@ -427,9 +428,9 @@ TEST_CASE("the mixed volume's mean from its parts matches the measured mean", "[
         CHECK(waveVolumeMean(waves, params, turbulenceMean) == Approx(volumeMean(v)).margin(2e-6));
     }
     // Seed: (1 - 0.7) m + 0.7 * (0.6 - 0) / 1.5.
-    CHECK(waveVolumeMean(seedWaves(), params, 0.5f) == Approx(0.3f * 0.5f + 0.7f * 0.4f));
+    CHECK(waveVolumeMean(paperWaves(), params, 0.5f) == Approx(0.3f * 0.5f + 0.7f * 0.4f));
     // Height scale of the wave part: height * weight / (max - min) = 0.05 * 0.7 / 1.5.
-    CHECK(waveVolumeHeightScale(seedWaves(), params, 0.05f) == Approx(0.05f * 0.7f / 1.5f));
+    CHECK(waveVolumeHeightScale(paperWaves(), params, 0.05f) == Approx(0.05f * 0.7f / 1.5f));
     CHECK(waveVolumeHeightScale({}, params, 0.05f) == 0.0f);
 }
 
@@ -496,11 +497,13 @@ std::vector<double> varianceShares(const std::vector<Wave>& waves) {
 }  // namespace
 
 TEST_CASE(
-    "the seed's third wave carries the seed's height; no pool wave carries more than a "
+    "the course paper's third wave carries the course paper's height; no pool wave carries more "
+    "than a "
     "quarter",
     "[waves]") {
-    // W3 = 0.05 (sin + 2)^3 has 97% of the seed preset's variance: the sum looks like one wave.
-    const std::vector<double> seed = varianceShares(seedWaves());
+    // W3 = 0.05 (sin + 2)^3 has 97% of the course paper preset's variance: the sum looks like one
+    // wave.
+    const std::vector<double> seed = varianceShares(paperWaves());
     CHECK(seed[2] > 0.95);
     const std::vector<double> pool = varianceShares(poolWaves());
     REQUIRE(pool.size() == 8);

@@ -725,22 +725,24 @@ foreach(curve "sum;255,255,255;-2.927=1.40089;-2=0.36234;0=1.32095;0.2146=1.4729
 endforeach()
 
 # Chapter 05: the normal view read back at pool points and compared with the C++ twins.
-foreach(method threePoint central)
+foreach(method threePoint forward central)
     water_probe_test(NAME "05 the ${method} normals shown are the C++ twin's" CHAPTER 05_wave_normals
         ARGS --headless --size 640x360 --time 2 --view top --set normals.view=normals
              --set normals.method=${method}
         PROBE normal_probe ${method} -2.5,-3 -3,1 0,-3 2.5,2.8 -1,2.5 3,-0.5 0.2,0.3)
 endforeach()
 water_cli_test(NAME "05 unknown method" CHAPTER 05_wave_normals EXIT 2
-    OUTPUT "normals.method.*threePoint\\|central\\|analytic" ARGS --headless --set normals.method=sobel)
+    OUTPUT "normals.method.*threePoint\\|forward\\|central\\|analytic" ARGS --headless --set normals.method=sobel)
 water_cli_test(NAME "05 step of zero" CHAPTER 05_wave_normals EXIT 2
     OUTPUT "normals.step.*0.25..8" ARGS --headless --set normals.step=0)
 # The three methods draw different water; the error view is black where the estimate is exact.
-water_cli_test(NAME "05 central is not threePoint" CHAPTER 05_wave_normals GL EXIT 0
-    ARGS --headless --size 320x180 --time 2 --view top --set normals.view=normals
-    OTHER_ARGS --headless --size 320x180 --time 2 --view top --set normals.view=normals
-               --set normals.method=central
-    CHECK "shot differs 100,40,120,100 other 100,40,120,100 1")
+foreach(other forward central)
+    water_cli_test(NAME "05 ${other} is not threePoint" CHAPTER 05_wave_normals GL EXIT 0
+        ARGS --headless --size 320x180 --time 2 --view top --set normals.view=normals
+        OTHER_ARGS --headless --size 320x180 --time 2 --view top --set normals.view=normals
+                   --set normals.method=${other}
+        CHECK "shot differs 100,40,120,100 other 100,40,120,100 1")
+endforeach()
 # (3 levels of red at errorScale 5 are 0.06 degrees: float rounding in acos near 1.)
 water_cli_test(NAME "05 the analytic normal has no error" CHAPTER 05_wave_normals GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view top --set normals.view=error

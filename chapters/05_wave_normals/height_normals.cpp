@@ -9,6 +9,20 @@
 namespace water {
 
 glm::vec3 threePointNormal(const HeightField& h, float x, float z, glm::vec2 step) {
+    const float ex = step.x, ez = step.y;
+    const float hA = h(x, z + ez), hB = h(x - ex, z - ez), hC = h(x + ex, z - ez);
+    // The triangle's edges from B, its lower left corner: to A (up and to the right), to C.
+    const glm::vec3 toA(ex, hA - hB, 2.0f * ez);
+    const glm::vec3 toC(2.0f * ex, hC - hB, 0.0f);
+    // cross(toA, toC) = (-2ez*(hC - hB), 4ex*ez, ex*(hB + hC - 2hA)): y > 0, so it points up.
+    return glm::normalize(glm::cross(toA, toC));
+}
+
+glm::vec3 threePointNormal(const HeightField& h, float x, float z, float step) {
+    return threePointNormal(h, x, z, glm::vec2(step));
+}
+
+glm::vec3 forwardNormal(const HeightField& h, float x, float z, glm::vec2 step) {
     const float h0 = h(x, z);
     const glm::vec3 tangent(step.x, h(x + step.x, z) - h0, 0.0f);
     const glm::vec3 bitangent(0.0f, h(x, z + step.y) - h0, step.y);
@@ -16,8 +30,8 @@ glm::vec3 threePointNormal(const HeightField& h, float x, float z, glm::vec2 ste
     return glm::normalize(glm::cross(bitangent, tangent));
 }
 
-glm::vec3 threePointNormal(const HeightField& h, float x, float z, float step) {
-    return threePointNormal(h, x, z, glm::vec2(step));
+glm::vec3 forwardNormal(const HeightField& h, float x, float z, float step) {
+    return forwardNormal(h, x, z, glm::vec2(step));
 }
 
 glm::vec3 centralNormal(const HeightField& h, float x, float z, glm::vec2 step) {
@@ -66,6 +80,11 @@ glm::vec2 volumeWorldStep(const HeightVolume& field, float stepTexels) {
 glm::vec3 volumeThreePointNormal(const HeightVolume& field, float x, float z, float stepTexels) {
     const auto h = [&field](float px, float pz) { return volumeHeight(field, px, pz); };
     return threePointNormal(h, x, z, volumeWorldStep(field, stepTexels));
+}
+
+glm::vec3 volumeForwardNormal(const HeightVolume& field, float x, float z, float stepTexels) {
+    const auto h = [&field](float px, float pz) { return volumeHeight(field, px, pz); };
+    return forwardNormal(h, x, z, volumeWorldStep(field, stepTexels));
 }
 
 glm::vec3 volumeCentralNormal(const HeightVolume& field, float x, float z, float stepTexels) {

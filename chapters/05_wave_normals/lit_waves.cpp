@@ -17,7 +17,7 @@ void LitWaves::declare(Params& params) {
     SineWaveWater::declare(params);
     params.setDefault("waves.plot", "off");
     params.setDefault("waves.slicePanel", "off");
-    params.addChoice("normals.method", &method_, {"threePoint", "central", "analytic"},
+    params.addChoice("normals.method", &method_, {"threePoint", "forward", "central", "analytic"},
                      NormalsMethod::ThreePoint, "how the normal is estimated from the heights");
     params.addFloat("normals.step", &step_, 1.0f, 0.25f, 8.0f,
                     "epsilon: the distance to the neighbours, in texels");

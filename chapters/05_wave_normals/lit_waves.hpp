@@ -14,7 +14,7 @@
 namespace water {
 
 // How the normal is estimated (normals.method), and what the water shows (normals.view).
-enum class NormalsMethod { ThreePoint, Central, Analytic };
+enum class NormalsMethod { ThreePoint, Forward, Central, Analytic };
 enum class NormalsView { Shaded, Normals, Error };
 
 class LitWaves : public SineWaveWater {

@@ -22,9 +22,21 @@ vec2 volumeWorldStep(sampler3D volume, HeightVolume field, float stepTexels) {
     return stepTexels * field.poolWidth / vec2(textureSize(volume, 0).xy);
 }
 
-// The course paper's three points: T = (ex, h(x+ex, z) - h, 0), B = (0, h(x, z+ez) - h, ez),
-// N = normalize(cross(B, T)), which points up. First order; centred half a step further on.
+// The course paper's three points around the point: A = (x, z+ez), B = (x-ex, z-ez),
+// C = (x+ex, z-ez); N = normalize(cross(A - B, C - B)), which points up. First order.
 vec3 volumeThreePointNormal(sampler3D volume, HeightVolume field, vec2 xz, float stepTexels) {
+    vec2 e = volumeWorldStep(volume, field, stepTexels);
+    float hA = volumeHeight(volume, field, xz + vec2(0.0, e.y));
+    float hB = volumeHeight(volume, field, xz - e);
+    float hC = volumeHeight(volume, field, xz + vec2(e.x, -e.y));
+    vec3 toA = vec3(e.x, hA - hB, 2.0 * e.y);
+    vec3 toC = vec3(2.0 * e.x, hC - hB, 0.0);
+    return normalize(cross(toA, toC));
+}
+
+// Forward differences: T = (ex, h(x+ex, z) - h, 0), B = (0, h(x, z+ez) - h, ez),
+// N = normalize(cross(B, T)), which points up. First order; centred half a step further on.
+vec3 volumeForwardNormal(sampler3D volume, HeightVolume field, vec2 xz, float stepTexels) {
     vec2 e = volumeWorldStep(volume, field, stepTexels);
     float h0 = volumeHeight(volume, field, xz);
     vec3 tangent = vec3(e.x, volumeHeight(volume, field, xz + vec2(e.x, 0.0)) - h0, 0.0);

@@ -5,7 +5,7 @@
 // The method and the view are compiled in, not branched on (NORMALS_METHOD, NORMALS_VIEW from
 // LitWaves::shaderDefines()), so that a pixel pays only for the taps of the method in use.
 #ifndef NORMALS_METHOD
-#define NORMALS_METHOD 0  // 0 threePoint, 1 central, 2 analytic
+#define NORMALS_METHOD 0  // 0 threePoint, 1 forward, 2 central, 3 analytic
 #endif
 #ifndef NORMALS_VIEW
 #define NORMALS_VIEW 0  // 0 shaded, 1 the normal as a colour, 2 its error as heat
@@ -35,6 +35,8 @@ vec3 volumeNormal(vec2 xz) {
 #if NORMALS_METHOD == 0
     return volumeThreePointNormal(heightVolume, field, xz, normals.step);
 #elif NORMALS_METHOD == 1
+    return volumeForwardNormal(heightVolume, field, xz, normals.step);
+#elif NORMALS_METHOD == 2
     return volumeCentralNormal(heightVolume, field, xz, normals.step);
 #else
     return exactWaveNormal(xz);

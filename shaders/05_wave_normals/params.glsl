@@ -2,7 +2,7 @@
 // name (normals.method, lighting.specular, ...) is a member of one of these structs.
 
 struct NormalsParams {
-    int method;        // 0 threePoint (the course paper's), 1 central, 2 analytic (the waves alone)
+    int method;        // 0 threePoint (the course paper's), 1 forward, 2 central, 3 analytic
     float step;        // epsilon, in texels of the height volume
     float strength;    // the height scale the normals see (1 = the heights as drawn)
     int view;          // 0 shaded, 1 the normal as a colour, 2 the angular error as heat

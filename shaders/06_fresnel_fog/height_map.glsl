@@ -15,8 +15,16 @@ float mapHeight(vec2 xz) {
     return field.heightScale * (mapValue(xz) - field.mean);
 }
 
-// The normals of common/height_normals.glsl, on the map.
+// The normals of 05_wave_normals/height_normals.glsl, on the map.
 vec3 mapThreePointNormal(vec2 xz, float stepTexels) {
+    vec2 e = stepTexels * field.poolWidth / vec2(textureSize(heightMap, 0));
+    float hA = mapHeight(xz + vec2(0.0, e.y));
+    float hB = mapHeight(xz - e);
+    float hC = mapHeight(xz + vec2(e.x, -e.y));
+    return normalize(cross(vec3(e.x, hA - hB, 2.0 * e.y), vec3(2.0 * e.x, hC - hB, 0.0)));
+}
+
+vec3 mapForwardNormal(vec2 xz, float stepTexels) {
     vec2 e = stepTexels * field.poolWidth / vec2(textureSize(heightMap, 0));
     float h0 = mapHeight(xz);
     vec3 tangent = vec3(e.x, mapHeight(xz + vec2(e.x, 0.0)) - h0, 0.0);

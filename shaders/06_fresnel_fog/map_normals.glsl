@@ -9,6 +9,8 @@ vec3 mapNormal(vec2 xz) {
 #if NORMALS_METHOD == 0
     return mapThreePointNormal(xz, normals.step);
 #elif NORMALS_METHOD == 1
+    return mapForwardNormal(xz, normals.step);
+#elif NORMALS_METHOD == 2
     return mapCentralNormal(xz, normals.step);
 #else
     return exactWaveNormal(xz);

@@ -111,25 +111,28 @@ TEST_CASE("GLSL volume height and normals match their C++ twins", "[parity][norm
     const std::vector<glm::vec4> points = poolPoints();
     HeightVolume field{&volume, 8.0f, 0.3f, volumeMean(volume), 0.0f};
     // A height is one sample times the height scale; a slope two heights over the step, for
-    // three-point e (x and z each), for central 2e. A unit normal moves by at most as much.
+    // forward e (x and z each), for central and the three points 2e (three-point's z slope:
+    // hA - (hB + hC)/2, as much as two heights). A unit normal moves by at most as much.
     const float heightTolerance = field.heightScale * sampleTolerance(volume);
     for (float stepTexels : {1.0f, 2.0f}) {
         const glm::vec2 e = volumeWorldStep(field, stepTexels);
-        const float threeTolerance = 2.0f * std::sqrt(2.0f) * heightTolerance / e.x;
-        const float centralTolerance = threeTolerance / 2.0f;
-        float worstHeight = 0.0f, worstThree = 0.0f, worstCentral = 0.0f;
+        const float forwardTolerance = 2.0f * std::sqrt(2.0f) * heightTolerance / e.x;
+        const float centralTolerance = forwardTolerance / 2.0f;
+        const float threeTolerance = centralTolerance;
+        float worstHeight = 0.0f, worstThree = 0.0f, worstForward = 0.0f, worstCentral = 0.0f;
         for (float slice : {0.21f, 0.97f}) {
             field.slice = slice;
             const std::string step = std::to_string(stepTexels);
             const auto heights = evaluate(
                 texture, field, "result.x = volumeHeight(heights, field, in0.xy);", points);
-            const auto three = evaluate(
-                texture, field,
-                "result.xyz = volumeThreePointNormal(heights, field, in0.xy, " + step + ");",
-                points);
-            const auto central = evaluate(
-                texture, field,
-                "result.xyz = volumeCentralNormal(heights, field, in0.xy, " + step + ");", points);
+            const auto normals = [&](const std::string& function) {
+                return evaluate(
+                    texture, field,
+                    "result.xyz = " + function + "(heights, field, in0.xy, " + step + ");", points);
+            };
+            const auto three = normals("volumeThreePointNormal");
+            const auto forward = normals("volumeForwardNormal");
+            const auto central = normals("volumeCentralNormal");
             for (std::size_t i = 0; i < points.size(); ++i) {
                 const float x = points[i].x, z = points[i].y;
                 worstHeight =
@@ -137,6 +140,9 @@ TEST_CASE("GLSL volume height and normals match their C++ twins", "[parity][norm
                 worstThree = std::max(worstThree,
                                       glm::length(glm::vec3(three[i]) -
                                                   volumeThreePointNormal(field, x, z, stepTexels)));
+                worstForward = std::max(worstForward,
+                                        glm::length(glm::vec3(forward[i]) -
+                                                    volumeForwardNormal(field, x, z, stepTexels)));
                 worstCentral = std::max(worstCentral,
                                         glm::length(glm::vec3(central[i]) -
                                                     volumeCentralNormal(field, x, z, stepTexels)));
@@ -144,10 +150,12 @@ TEST_CASE("GLSL volume height and normals match their C++ twins", "[parity][norm
         }
         INFO("step " << stepTexels << " texels: largest |GPU - CPU| height " << worstHeight
                      << " m (tolerance " << heightTolerance << "), three-point " << worstThree
-                     << " (" << threeTolerance << "), central " << worstCentral << " ("
+                     << " (" << threeTolerance << "), forward " << worstForward << " ("
+                     << forwardTolerance << "), central " << worstCentral << " ("
                      << centralTolerance << ")");
         CHECK(worstHeight <= heightTolerance);
         CHECK(worstThree <= threeTolerance);
+        CHECK(worstForward <= forwardTolerance);
         CHECK(worstCentral <= centralTolerance);
     }
 }
@@ -189,6 +197,9 @@ TEST_CASE("The height map holds the volume at its time: the same heights and nor
         const auto three = both(
             "result.xyz = mapThreePointNormal(in0.xy, 1.0) - "
             "volumeThreePointNormal(heights, field, in0.xy, 1.0);");
+        const auto forward = both(
+            "result.xyz = mapForwardNormal(in0.xy, 1.0) - "
+            "volumeForwardNormal(heights, field, in0.xy, 1.0);");
         const auto central = both(
             "result.xyz = mapCentralNormal(in0.xy, 1.0) - "
             "volumeCentralNormal(heights, field, in0.xy, 1.0);");
@@ -197,8 +208,9 @@ TEST_CASE("The height map holds the volume at its time: the same heights and nor
             lowest = std::min(lowest, heights[i].y);
             highest = std::max(highest, heights[i].y);
             worstHeight = std::max(worstHeight, std::abs(heights[i].x - heights[i].y));
-            worstNormal = std::max({worstNormal, glm::length(glm::vec3(three[i])),
-                                    glm::length(glm::vec3(central[i]))});
+            worstNormal =
+                std::max({worstNormal, glm::length(glm::vec3(three[i])),
+                          glm::length(glm::vec3(forward[i])), glm::length(glm::vec3(central[i]))});
         }
         INFO("slice " << slice << ": largest |map - volume| height " << worstHeight
                       << " m (tolerance " << heightTolerance << "), normal " << worstNormal << " ("

@@ -4,7 +4,8 @@
 // (noise 256^3, seed 42, zoom 32; the course paper's waves at scale 2 and weight 0.75; t = 2 s),
 // finds where each pool point (X, Z) lies in the image of the view "top" (the same Camera as the
 // chapter), decodes the pixel's colour into a normal and compares it with
-// volumeThreePointNormal or volumeCentralNormal (METHOD threePoint|central) at that point, with
+// volumeThreePointNormal, volumeForwardNormal or volumeCentralNormal (METHOD
+// threePoint|forward|central) at that point, with
 // the chapter's step (1 texel) and height scale (waves.height 0.25 x normals.strength 4).
 // Exit 0 when every normal is within 1.5 degrees (8-bit colour is about 0.5 degree), 1 when not.
 #include "chapters/03_noise/fast_noise.hpp"
@@ -24,10 +25,14 @@
 
 int main(int argc, char** argv) {
     if (argc < 4) {
-        std::fprintf(stderr, "usage: normal_probe IMAGE.png threePoint|central X,Z...\n");
+        std::fprintf(stderr, "usage: normal_probe IMAGE.png threePoint|forward|central X,Z...\n");
         return 2;
     }
     const std::string method = argv[2];
+    if (method != "threePoint" && method != "forward" && method != "central") {
+        std::fprintf(stderr, "normal_probe: unknown method '%s'\n", method.c_str());
+        return 2;
+    }
     try {
         const water::Image image = water::readPng(argv[1], 4);
         // The chapter's defaults (chapters/05_wave_normals/lit_waves.cpp and what it builds on).
@@ -94,9 +99,10 @@ int main(int argc, char** argv) {
                 glm::vec3(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]) / 255.0f *
                     2.0f -
                 1.0f;
-            const glm::vec3 expected = method == "central"
-                                           ? water::volumeCentralNormal(field, at.x, at.z, 1.0f)
-                                           : water::volumeThreePointNormal(field, at.x, at.z, 1.0f);
+            const glm::vec3 expected =
+                method == "central"   ? water::volumeCentralNormal(field, at.x, at.z, 1.0f)
+                : method == "forward" ? water::volumeForwardNormal(field, at.x, at.z, 1.0f)
+                                      : water::volumeThreePointNormal(field, at.x, at.z, 1.0f);
             const float degrees = glm::degrees(
                 std::acos(glm::clamp(glm::dot(glm::normalize(shown), expected), -1.0f, 1.0f)));
             const bool near = degrees <= 1.5f;

@@ -1,6 +1,7 @@
 // Normals from a height field (chapters/05_wave_normals/height_normals.hpp): the course paper's
-// three-point estimate, central differences and the analytic wave normal, with their error orders
-// measured on a sine wave whose normal is known, and the textbook's flipped z tilt shown failing.
+// three points around the point, forward and central differences and the analytic wave normal,
+// with their error orders measured on a sine wave whose normal is known, and the textbook's
+// flipped z tilt shown failing.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -68,21 +69,37 @@ TEST_CASE("on a plane every estimate gives the plane's upward normal", "[normals
     const glm::vec3 expected = glm::normalize(glm::vec3(-0.5f, 1.0f, 0.25f));
     for (float step : {0.01f, 0.3f, 2.0f}) {
         const glm::vec3 three = threePointNormal(plane, 0.7f, -1.2f, step);
+        const glm::vec3 forward = forwardNormal(plane, 0.7f, -1.2f, step);
         const glm::vec3 central = centralNormal(plane, 0.7f, -1.2f, step);
         CHECK(glm::length(three - expected) < 1e-5f);
+        CHECK(glm::length(forward - expected) < 1e-5f);
         CHECK(glm::length(central - expected) < 1e-5f);
-        CHECK(three.y > 0.0f);  // cross(B, T) points up
+        CHECK(three.y > 0.0f);    // cross(A - B, C - B) points up
+        CHECK(forward.y > 0.0f);  // cross(B, T) points up
     }
     // Different steps per axis change nothing on a plane either.
     CHECK(glm::length(threePointNormal(plane, 0, 0, glm::vec2(0.1f, 0.4f)) - expected) < 1e-5f);
+    CHECK(glm::length(forwardNormal(plane, 0, 0, glm::vec2(0.1f, 0.4f)) - expected) < 1e-5f);
 }
 
-TEST_CASE("three-point by hand: cross(B, T) = (-dhx/e, 1, -dhz/e) normalised", "[normals]") {
+TEST_CASE("three-point by hand: the triangle A = (x, z+e), B = (x-e, z-e), C = (x+e, z-e)",
+          "[normals]") {
+    // h = x^2 + 3z at (1, 0), e = 0.5: hA = h(1, 0.5) = 2.5, hB = h(0.5, -0.5) = -1.25,
+    // hC = h(1.5, -0.5) = 0.75. A - B = (0.5, 3.75, 1), C - B = (1, 2, 0):
+    // cross = (3.75*0 - 1*2, 1*1 - 0.5*0, 0.5*2 - 3.75*1) = (-2, 1, -2.75). The x slope (2) is
+    // exact for a parabola; the z slope (3) is 0.25 low: h_xx e^2/2 over 2e, the curvature in x
+    // that the triangle's sloping base reads as tilt in z.
+    const HeightField h = [](float x, float z) { return x * x + 3.0f * z; };
+    const glm::vec3 n = threePointNormal(h, 1.0f, 0.0f, 0.5f);
+    CHECK(glm::length(n - glm::normalize(glm::vec3(-2.0f, 1.0f, -2.75f))) < 1e-6f);
+}
+
+TEST_CASE("forward by hand: cross(B, T) = (-dhx/e, 1, -dhz/e) normalised", "[normals]") {
     // h = x^2 + 3z at (1, 0), e = 0.5: dhx = 1.5^2 - 1 = 1.25, dhz = 1.5.
     // T = (0.5, 1.25, 0), B = (0, 1.5, 0.5): cross(B, T) = (-0.625, 0.25, -0.75)
     // = 0.25 * (-2.5, 1, -3).
     const HeightField h = [](float x, float z) { return x * x + 3.0f * z; };
-    const glm::vec3 n = threePointNormal(h, 1.0f, 0.0f, 0.5f);
+    const glm::vec3 n = forwardNormal(h, 1.0f, 0.0f, 0.5f);
     CHECK(glm::length(n - glm::normalize(glm::vec3(-2.5f, 1.0f, -3.0f))) < 1e-6f);
     // Central: slope x (1.5^2 - 0.5^2)/1 = 2 (exact for a parabola), z 3.
     const glm::vec3 c = centralNormal(h, 1.0f, 0.0f, 0.5f);
@@ -119,56 +136,90 @@ TEST_CASE("analytic wave normal: by hand, and against tiny central differences",
     }
 }
 
-TEST_CASE(
-    "error orders on a sine wave: three-point about 1 (fitted 0.95), central about 2 "
-    "(fitted 2.00)",
-    "[normals]") {
+TEST_CASE("error orders on a sine wave: three-point and forward about 1, central about 2",
+          "[normals]") {
     // Steps lambda/16, lambda/32, lambda/64 (lambda = 2 pi). Coarser steps are outside the
     // asymptotic range: at lambda/2 the central stencil spans a whole wavelength and sees no
-    // slope at all (its error is the whole tilt), and the three-point fit over lambda/2..lambda/8
-    // is about 0. At the chapter's one-texel step (8 m / 256 texels) e is about lambda/200.
+    // slope at all (its error is the whole tilt). At the chapter's one-texel step (8 m / 256
+    // texels) e is about lambda/200.
     const double lambda = 2.0 * kPi;
-    std::vector<double> steps, threeErrors, centralErrors;
+    std::vector<double> steps, threeErrors, forwardErrors, centralErrors;
     for (double divisor : {16.0, 32.0, 64.0}) {
         const float e = static_cast<float>(lambda / divisor);
         steps.push_back(e);
         threeErrors.push_back(
             angleBetween(threePointNormal(testHeight, 0, 0, e), testNormal(0, 0)));
+        forwardErrors.push_back(angleBetween(forwardNormal(testHeight, 0, 0, e), testNormal(0, 0)));
         centralErrors.push_back(angleBetween(centralNormal(testHeight, 0, 0, e), testNormal(0, 0)));
     }
     const double threeOrder = fittedOrder(steps, threeErrors);
+    const double forwardOrder = fittedOrder(steps, forwardErrors);
     const double centralOrder = fittedOrder(steps, centralErrors);
     INFO("three-point errors " << threeErrors[0] << ", " << threeErrors[1] << ", " << threeErrors[2]
                                << " rad: order " << threeOrder);
+    INFO("forward errors " << forwardErrors[0] << ", " << forwardErrors[1] << ", "
+                           << forwardErrors[2] << " rad: order " << forwardOrder);
     INFO("central errors " << centralErrors[0] << ", " << centralErrors[1] << ", "
                            << centralErrors[2] << " rad: order " << centralOrder);
     CHECK(threeOrder == Approx(1.0).margin(0.25));
+    CHECK(forwardOrder == Approx(1.0).margin(0.25));
     CHECK(centralOrder == Approx(2.0).margin(0.25));
     // And central is the better estimate at every step.
     for (std::size_t i = 0; i < steps.size(); ++i) {
         CHECK(centralErrors[i] < threeErrors[i]);
+        CHECK(centralErrors[i] < forwardErrors[i]);
     }
 }
 
-TEST_CASE("three-point is the central estimate shifted half a step", "[normals]") {
+TEST_CASE("three-point: the z slope centred on the point, the x slope a step behind it",
+          "[normals]") {
     const float e = 0.4f;
-    // A wave along x: the three-point normal at x is the central normal (half step) at x + e/2.
+    for (float x : {-1.0f, 0.5f}) {
+        const float z = 0.2f;
+        const glm::vec3 three = threePointNormal(testHeight, x, z, e);
+        // The x slope is (hC - hB)/2e: the central one at (x, z - e).
+        const glm::vec3 behind = centralNormal(testHeight, x, z - e, e);
+        CHECK(three.x / three.y == Approx(behind.x / behind.y).margin(2e-6));
+        // The z slope is (hA - (hB + hC)/2)/2e.
+        const float hA = testHeight(x, z + e);
+        const float hBC = 0.5f * (testHeight(x - e, z - e) + testHeight(x + e, z - e));
+        CHECK(-three.z / three.y == Approx((hA - hBC) / (2.0f * e)).margin(2e-6));
+    }
+    // On a wave along z the triangle is the central estimate exactly: its base is level.
+    const Wave alongZ{0.1f, 90.0f, 1.0f, 1.0f, 1.0f, 0.0f, 1};
+    const HeightField hz = [&](float x, float z) { return waveHeight(alongZ, x, z, 0.0f); };
+    CHECK(glm::length(threePointNormal(hz, 0.3f, 0.7f, e) - centralNormal(hz, 0.3f, 0.7f, e)) <
+          2e-6f);
+    // On a wave along x its x slope is central, but its z slope is not 0: the wave's curvature
+    // between B and C reads as a tilt towards z, the stencil's own first-order error.
+    const Wave alongX{0.1f, 0.0f, 1.0f, 1.0f, 1.0f, 0.0f, 1};
+    const HeightField hx = [&](float x, float z) { return waveHeight(alongX, x, z, 0.0f); };
+    const glm::vec3 three = threePointNormal(hx, 0.0f, 0.3f, e);
+    const glm::vec3 central = centralNormal(hx, 0.0f, 0.3f, e);
+    CHECK(three.x / three.y == Approx(central.x / central.y).margin(2e-6));
+    CHECK(std::abs(central.z) < 1e-6f);
+    CHECK(std::abs(three.z / three.y) > 1e-3f);
+}
+
+TEST_CASE("forward is the central estimate shifted half a step", "[normals]") {
+    const float e = 0.4f;
+    // A wave along x: the forward normal at x is the central normal (half step) at x + e/2.
     const Wave alongX{0.1f, 0.0f, 1.0f, 1.0f, 1.0f, 0.0f, 1};
     const HeightField h = [&](float x, float z) { return waveHeight(alongX, x, z, 0.0f); };
     for (float x : {-1.0f, 0.0f, 0.8f}) {
-        const glm::vec3 three = threePointNormal(h, x, 0.3f, e);
-        CHECK(glm::length(three - centralNormal(h, x + e / 2, 0.3f, e / 2)) < 2e-6f);
+        const glm::vec3 forward = forwardNormal(h, x, 0.3f, e);
+        CHECK(glm::length(forward - centralNormal(h, x + e / 2, 0.3f, e / 2)) < 2e-6f);
         // Not the same as the central estimate at the point itself.
-        CHECK(glm::length(three - centralNormal(h, x, 0.3f, e / 2)) > 1e-3f);
+        CHECK(glm::length(forward - centralNormal(h, x, 0.3f, e / 2)) > 1e-3f);
     }
     // In general, per axis: the x tilt comes from x + e/2, the z tilt from z + e/2.
     for (float x : {-1.0f, 0.5f}) {
         const float z = 0.2f;
-        const glm::vec3 three = threePointNormal(testHeight, x, z, e);
+        const glm::vec3 forward = forwardNormal(testHeight, x, z, e);
         const glm::vec3 atX = centralNormal(testHeight, x + e / 2, z, e / 2);
         const glm::vec3 atZ = centralNormal(testHeight, x, z + e / 2, e / 2);
-        CHECK(three.x / three.y == Approx(atX.x / atX.y).margin(2e-6));
-        CHECK(three.z / three.y == Approx(atZ.z / atZ.y).margin(2e-6));
+        CHECK(forward.x / forward.y == Approx(atX.x / atX.y).margin(2e-6));
+        CHECK(forward.z / forward.y == Approx(atZ.z / atZ.y).margin(2e-6));
     }
 }
 
@@ -192,7 +243,7 @@ TEST_CASE("the textbook's flipped z tilt fails on a wave travelling along z", "[
 
 TEST_CASE("normals of a height volume approach the analytic wave normal", "[normals][volume]") {
     // Waves only (weight 1), snapped to tile, 64^2 texels over 8 m: the volume twins, at the
-    // volume's time slice, agree with the analytic normal; central better than three-point.
+    // volume's time slice, agree with the analytic normal; central better than the other two.
     const NoiseVolume turbulence = turbulenceVolume(NoiseSize{64, 64, 16}, 1, 4);
     const WaveVolumeParams params{8.0f, 1.0f, 1.0f};
     std::vector<Wave> waves;
@@ -206,7 +257,7 @@ TEST_CASE("normals of a height volume approach the analytic wave normal", "[norm
     const HeightVolume field{&volume, params.poolWidth, height, waveVolumeMean(waves, params, 0.0f),
                              (static_cast<float>(k) + 0.5f) / 16.0f};
     const float heightScale = waveVolumeHeightScale(waves, params, height);
-    float worstThree = 0.0f, worstCentral = 0.0f;
+    float worstThree = 0.0f, worstForward = 0.0f, worstCentral = 0.0f;
     for (int n = 0; n < 50; ++n) {
         // Points on texel centres so linear filtering adds no error of its own.
         const float x = texelCentreToPool((n * 13) % 64, 64, 8.0f);
@@ -215,13 +266,16 @@ TEST_CASE("normals of a height volume approach the analytic wave normal", "[norm
             analyticWaveNormal(waves, x, z, sliceTime(k, 16), heightScale, 1.0f);
         worstThree =
             std::max(worstThree, angleBetween(volumeThreePointNormal(field, x, z, 1), exact));
+        worstForward =
+            std::max(worstForward, angleBetween(volumeForwardNormal(field, x, z, 1), exact));
         worstCentral =
             std::max(worstCentral, angleBetween(volumeCentralNormal(field, x, z, 1), exact));
     }
-    INFO("worst three-point " << degrees(worstThree) << "°, central " << degrees(worstCentral)
-                              << "°");
+    INFO("worst three-point " << degrees(worstThree) << "°, forward " << degrees(worstForward)
+                              << "°, central " << degrees(worstCentral) << "°");
     CHECK(degrees(worstCentral) < 0.2f);
     CHECK(worstCentral < 0.5f * worstThree);
+    CHECK(worstCentral < 0.5f * worstForward);
     // One texel over 8 m / 64 texels.
     CHECK(volumeWorldStep(field, 1.0f).x == Approx(0.125f));
     CHECK(volumeWorldStep(field, 2.0f).y == Approx(0.25f));

@@ -3,14 +3,16 @@
 # size, in one PNG with a label bar naming each (tools/image_compose.cpp puts them together):
 #
 #   scripts/compare.sh NN MM [--view V] [--time T] [--size WxH] [--set NAME=VALUE]...
-#                      [--difference] [-o FILE]
+#                      [--difference [--threshold N]] [-o FILE]
 #
 #   --view V        the camera preset of both chapters (default: each chapter's own default);
 #                   --view NN=V sets it for chapter NN alone (chapter 01 has no water views)
 #   --time T        the animation clock, seconds (default 2, as the golden images)
 #   --size WxH      the size of each frame (default 640x360)
 #   --set N=V       a parameter; one that only one of the chapters has goes to that one alone
-#   --difference    a third panel: the per-pixel difference, amplified, and a one-line summary
+#   --difference    a third panel: the per-pixel difference, amplified, and a one-line summary:
+#                   the share of pixels changed by more than N levels of 255 in some channel
+#                   (--threshold N, default 8: rounding alone moves many pixels by one or two)
 #   -o FILE         where the PNG goes (default build/compare/compare_NN_MM[_V].png)
 #
 # Builds the two chapters and the tool first; SKIP_BUILD=1 uses what is in build/bin/.
@@ -21,7 +23,7 @@ set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-form="usage: scripts/compare.sh NN MM [--view V|NN=V] [--time T] [--size WxH] [--set NAME=VALUE]... [--difference] [-o FILE]"
+form="usage: scripts/compare.sh NN MM [--view V|NN=V] [--time T] [--size WxH] [--set NAME=VALUE]... [--difference [--threshold N]] [-o FILE]"
 bad_usage() {
     echo "compare.sh: $1" >&2
     echo "$form" >&2
@@ -63,6 +65,7 @@ time_fixed=2
 size=640x360
 sets=()
 difference=""
+threshold=""
 output=""
 view_name=""
 while [ $# -gt 0 ]; do
@@ -97,6 +100,12 @@ while [ $# -gt 0 ]; do
             shift 2
             ;;
         --difference) difference=1; shift ;;
+        --threshold)
+            [[ "${2:-}" =~ ^[0-9]+$ ]] && [ "$2" -le 254 ] ||
+                bad_usage "bad argument '--threshold ${2:-}': expected a number of levels, 0..254"
+            threshold="$2"
+            shift 2
+            ;;
         -o) output="$2"; shift 2 ;;
         *) bad_usage "unknown argument '$1'" ;;
     esac
@@ -191,5 +200,5 @@ done
 # The tool writes through a temporary file and a rename: the output is complete or absent.
 output="$(cd "$folder" && pwd)/$(basename "$output")"
 "$tool" side-by-side "$output" "${titles[0]}" "$tmp/0.png" "${titles[1]}" "$tmp/1.png" \
-    ${difference:+--difference} || fail "putting the frames together failed"
+    ${difference:+--difference} ${threshold:+--threshold "$threshold"} || fail "putting the frames together failed"
 echo "left: ${titles[0]}${views[0]:+ (${views[0]})}, right: ${titles[1]}${views[1]:+ (${views[1]})}, at $size, --time $time_fixed"

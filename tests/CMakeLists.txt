@@ -416,6 +416,11 @@ water_cli_test(NAME "list params" EXIT 0
     OUTPUT "name +value +range +glsl +meaning.*light.intensity +1 +0..3 +uniform +I_light.*\
 light.height +2.6 +0.3..6 +CPU +height"
     ARGS --headless --list-params)
+# Chapter 01 is the first: its compare switch says why it compares nothing (there is no
+# chapter 00 to look like).
+water_cli_test(NAME "01 compare help names no chapter before it" EXIT 0
+    OUTPUT "\ncompare .*split the frame, lesson off and on .no comparison in this chapter: chapter 01 is the first"
+    ARGS --headless --list-params)
 water_cli_test(NAME "list params after set" EXIT 0 OUTPUT "shading.model +blinn-phong"
     ARGS --headless --set shading.model=blinn-phong --list-params)
 # The command line under fuzzing: 200 generated argument lists (seeded) run against chapter 01
@@ -572,6 +577,9 @@ water_cli_test(NAME "compare.sh chapter number malformed" SCRIPT compare.sh EXIT
 water_cli_test(NAME "compare.sh view one chapter lacks" SCRIPT compare.sh EXIT 2
     OUTPUT "chapter 01 has no view 'below'; its views: front side top" NO_FILE ${water_no_file}
     ARGS 01 02 --view below -o ${water_no_file})
+water_cli_test(NAME "compare.sh threshold out of range" SCRIPT compare.sh EXIT 2
+    OUTPUT "bad argument '--threshold 300': expected a number of levels, 0..254"
+    ARGS 02 03 --difference --threshold 300)
 water_cli_test(NAME "compare.sh parameter neither has" SCRIPT compare.sh EXIT 2
     OUTPUT "'--set nosuch.param=1': neither chapter 02 nor 03 has a parameter 'nosuch.param'"
     NO_FILE ${water_no_file} ARGS 02 03 --set nosuch.param=1 -o ${water_no_file})

@@ -51,7 +51,7 @@ endforeach()
 
 # 2. The difference summary.
 run("${SCRIPT}" ${B} ${B} --difference ${frame} -o "${WORK}/same.png")
-if(NOT out MATCHES "mean 0\\.000, max 0 \\(of 255\\), 0\\.00% of pixels changed")
+if(NOT out MATCHES "mean 0\\.000, max 0 \\(of 255\\), 0\\.00% of pixels changed by more than 8 levels \\(0\\.00% by any amount\\)")
     message(FATAL_ERROR "a chapter compared with itself must show no difference")
 endif()
 run("${TOOL}" size "${WORK}/same.png")
@@ -59,7 +59,17 @@ if(NOT out MATCHES "^480x114")
     message(FATAL_ERROR "--difference adds a third panel: expected 480x114")
 endif()
 run("${SCRIPT}" ${A} ${B} --view ${VIEW} --difference ${frame} -o "${WORK}/differ.png")
-if(NOT out MATCHES "mean [0-9.]+, max [1-9][0-9]* \\(of 255\\), [0-9.]+% of pixels changed"
+if(NOT out MATCHES "mean [0-9.]+, max [1-9][0-9]* \\(of 255\\), [0-9.]+% of pixels changed by more than 8 levels"
    OR out MATCHES "mean 0\\.000")
     message(FATAL_ERROR "two different chapters must show a difference")
+endif()
+# The threshold counts fewer pixels than "any amount" (rounding); at 0 the two shares agree.
+string(REGEX MATCH "([0-9.]+)% of pixels changed by more than 8 levels \\(([0-9.]+)% by any" m "${out}")
+if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER CMAKE_MATCH_2)
+    message(FATAL_ERROR "more pixels over 8 levels (${CMAKE_MATCH_1}%) than changed at all (${CMAKE_MATCH_2}%)")
+endif()
+run("${SCRIPT}" ${A} ${B} --view ${VIEW} --difference --threshold 0 ${frame} -o "${WORK}/differ0.png")
+string(REGEX MATCH "([0-9.]+)% of pixels changed by more than 0 levels \\(([0-9.]+)% by any" m "${out}")
+if(NOT m OR NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_2)
+    message(FATAL_ERROR "--threshold 0 counts every changed pixel: ${out}")
 endif()

@@ -1,8 +1,9 @@
 // image_compose: puts rendered frames together, for scripts/compare.sh and the tests.
 //
-//   image_compose side-by-side OUT.png LABEL A.png LABEL B.png ... [--difference]
+//   image_compose side-by-side OUT.png LABEL A.png LABEL B.png ... [--difference [--threshold N]]
 //       the frames in a row under a label bar; --difference adds a panel with the first two
-//       frames' difference amplified and prints its summary (mean, max, share changed)
+//       frames' difference amplified and prints its summary (mean, max, the share of pixels
+//       changed by more than N levels of 255 in a channel, default 8, and by any amount)
 //   image_compose crop IN.png X Y W H OUT.png     a rectangle, rows from the top
 //   image_compose size IN.png                     prints WxH
 //   image_compose equal A.png B.png               every pixel the same, byte for byte
@@ -26,6 +27,9 @@
 namespace {
 
 constexpr int kDifferenceGain = 8;
+// Rounding alone moves many pixels by a level or two (a different shader computing the same
+// colour, a sum in another order): a pixel counts as changed above this many levels.
+constexpr int kDefaultThreshold = 8;
 
 class Usage : public std::runtime_error {
   public:
@@ -33,7 +37,8 @@ class Usage : public std::runtime_error {
 };
 
 const char* const kUsage =
-    "usage: image_compose side-by-side OUT.png LABEL A.png LABEL B.png ... [--difference]\n"
+    "usage: image_compose side-by-side OUT.png LABEL A.png LABEL B.png ... [--difference "
+    "[--threshold N]]\n"
     "       image_compose crop IN.png X Y W H OUT.png\n"
     "       image_compose size IN.png\n"
     "       image_compose equal A.png B.png\n"
@@ -56,11 +61,20 @@ void write(const std::string& path, const water::Image& image) {
 int sideBySide(const std::vector<std::string>& args) {
     std::vector<std::string> rest;
     bool difference = false;
-    for (const std::string& a : args) {
-        if (a == "--difference") {
+    int threshold = kDefaultThreshold;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--difference") {
             difference = true;
+        } else if (args[i] == "--threshold") {
+            if (i + 1 == args.size()) {
+                throw Usage("--threshold takes a number of levels, 0..254");
+            }
+            threshold = number(args[++i], "threshold");
+            if (threshold > 254) {
+                throw Usage("bad threshold '" + args[i] + "': expected 0..254 levels");
+            }
         } else {
-            rest.push_back(a);
+            rest.push_back(args[i]);
         }
     }
     if (rest.size() < 5 || rest.size() % 2 == 0) {
@@ -73,12 +87,12 @@ int sideBySide(const std::vector<std::string>& args) {
     if (difference) {
         const water::Image& a = panels[0].image;
         const water::Image& b = panels[1].image;
-        // Threshold 0: a pixel counts as changed when any channel differs at all.
-        const water::ImageDifference d = water::compareImages(a, b, 0);
+        const water::ImageDifference d = water::compareImages(a, b, threshold);
+        const water::ImageDifference any = water::compareImages(a, b, 0);
         std::printf(
             "difference of the first two: mean %.3f, max %d (of 255), %.2f%% of pixels "
-            "changed\n",
-            d.meanAbs, d.maxAbs, d.fractionAbove * 100.0);
+            "changed by more than %d levels (%.2f%% by any amount)\n",
+            d.meanAbs, d.maxAbs, d.fractionAbove * 100.0, threshold, any.fractionAbove * 100.0);
         panels.push_back({"difference x" + std::to_string(kDifferenceGain),
                           water::amplifiedDifference(a, b, kDifferenceGain)});
     }

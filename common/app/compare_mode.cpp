@@ -14,8 +14,10 @@ namespace water {
 void CompareSwitch::declare(Params& params) {
     params
         .addBool("compare", &on_, false,
-                 "split the frame: left, this chapter with its lesson off (as chapter " +
-                     previousChapter() + "); right, as it is")
+                 info_.lessonOff.available()
+                     ? "split the frame: left, this chapter with its lesson off (as chapter " +
+                           previousChapter() + "); right, as it is"
+                     : "split the frame, lesson off and on (" + unavailableReason() + ")")
         .uniform = false;
 }
 

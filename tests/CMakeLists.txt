@@ -872,6 +872,23 @@ water_cli_test(NAME "01 --time 1e300 is the light of 0 s" GL EXIT 0
     ARGS --headless --size 160x90 --time 1e300 OTHER_ARGS --headless --size 160x90 --time 0
     CHECK "shot same all other all 0")
 
+# Chapter 08: the bands' plot (caustics.plot) shows lightBand = (1 - |sin 2 pi n|)^s against
+# the noise value n in 0..1, worked out by hand: the paper's s = 4 (white) and the one in use
+# (orange, here s = 2). In the corner's first place (common/core/plot.cpp, 414 26 220 x 86 at
+# 640x360), a pixel is 0.012 of value: the tolerance is two. At n = 0.05 and 0.45 (sin = 0.309)
+# and 0.1 and 0.9 (sin = 0.588) the two curves lie far apart.
+foreach(curve "paper;255,255,255;0.05=0.22797;0.1=0.02887;0.45=0.22797;0.9=0.02887"
+              "in use;255,150,60;0.05=0.47746;0.1=0.16992;0.45=0.47746;0.9=0.16992")
+    list(POP_FRONT curve name colour)
+    water_probe_test(NAME "08 the bands' plot shows ${name} by hand" CHAPTER 08_caustics
+        ARGS --headless --size 640x360 --time 2 --set caustics.plot=on --set caustics.sharpness=2
+        PROBE plot_probe 414 26 220 86 0 1 0 1 ${colour} 0.025 ${curve})
+endforeach()
+# (At the default sharpness the curve in use, drawn last, lies over the paper's.)
+water_probe_test(NAME "08 the bands' plot goes under F's" CHAPTER 08_caustics
+    ARGS --headless --size 640x360 --time 2 --set caustics.plot=on --set fresnel.plot=on
+    PROBE plot_probe 414 142 220 86 0 1 0 1 255,150,60 0.025 0.05=0.22797 0.1=0.02887)
+
 # Chapter 08: the dive through the surface, at the crossing (the camera exactly at the water's
 # height at t = 3, and a hair above and below): no OpenGL error (a headless run stops at the
 # first one), and no pixel left black (a hole, or a NaN written as 0).

@@ -1,7 +1,5 @@
 #include "chapters/04_sine_waves/wave_plot.hpp"
 
-#include "common/core/slices.hpp"
-
 #include <algorithm>
 #include <array>
 #include <string>
@@ -43,17 +41,8 @@ PlotFrame superpositionFrame(int width, int height, const std::vector<Wave>& wav
         range.min = std::min(range.min, waveRange(w).min);
         range.max = std::max(range.max, waveRange(w).max);
     }
-    const PanelRow row = panelRow(width, height, 4);
-    const int plotWidth = (row.x[1] + row.size - row.x[0]) * 3 / 4;
     const float half = 0.5f * poolWidth;
-    return {static_cast<float>(width - row.x[0] - plotWidth),
-            static_cast<float>(row.y + 20),  // room for the title above
-            static_cast<float>(plotWidth),
-            static_cast<float>(row.size * 3 / 5),
-            -half,
-            half,
-            range.min,
-            range.max};
+    return cornerPlotFrame(width, height, 0, -half, half, range.min, range.max);
 }
 
 }  // namespace water

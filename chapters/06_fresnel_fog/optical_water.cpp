@@ -3,7 +3,6 @@
 #include "chapters/06_fresnel_fog/optics.hpp"
 #include "common/app/ui.hpp"
 #include "common/core/plot.hpp"
-#include "common/core/slices.hpp"
 
 #include <glm/trigonometric.hpp>
 
@@ -145,16 +144,7 @@ void OpticalWater::overlay(const Frame& frame) {
         schlick.values.push_back(schlickFresnelDirectional(cosTheta, n1, n2));
         chosen.values.push_back(modelFresnel(fresnelModel_, cosTheta, n1, n2, reflectivity()));
     }
-    const PanelRow row = panelRow(frame.width, frame.height, 4);
-    const int width = (row.x[1] + row.size - row.x[0]) * 3 / 4;
-    const PlotFrame plot{static_cast<float>(frame.width - row.x[0] - width),
-                         static_cast<float>(row.y + 20),
-                         static_cast<float>(width),
-                         static_cast<float>(row.size * 3 / 5),
-                         0.0f,
-                         90.0f,
-                         0.0f,
-                         1.0f};
+    const PlotFrame plot = cornerPlotFrame(frame.width, frame.height, 0, 0.0f, 90.0f, 0.0f, 1.0f);
     drawLinePlot(plot, {exact, schlick, chosen}, below ? "F below" : "F above");
 }
 

@@ -58,6 +58,8 @@ class OpticalWater : public LitWaves {
     float lookupReach() const override { return 0.5f * distortion_; }
 
     float ior() const { return ior_; }
+    // Whether F's plot is shown (in the corner's first place: a later chapter's plot goes under).
+    bool fresnelPlotShown() const { return plot_; }
     // The height map: the volume at the current time, one texel per volume texel, GL_LINEAR
     // and GL_REPEAT. Sampled bilinearly it gives what the volume sampled trilinearly at that
     // time gives.

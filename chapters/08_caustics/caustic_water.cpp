@@ -44,6 +44,9 @@ void CausticWater::declare(Params& params) {
                        "photons: texels along each side of the floor's texture")
         .uniform = false;
     params
+        .addBool("caustics.plot", &plot_, false, "bands: plot their light against the noise value")
+        .uniform = false;
+    params
         .addBool("caustics.compare", &compare_, false,
                  "split the screen: bands on the left, photons on the right")
         .uniform = false;
@@ -203,6 +206,25 @@ void CausticWater::overlay(const Frame& frame) {
         drawScreenLabel(8.0f, 8.0f, "bands");
         drawScreenLabel(static_cast<float>(frame.width / 2 + 8), 8.0f, "photons");
     }
+    if (plot_) {
+        drawBandPlot(frame);
+    }
+}
+
+// The bands' light against the noise value over one period of the pattern (the course paper's
+// figure of it): the paper's sharpness and the one in use.
+void CausticWater::drawBandPlot(const Frame& frame) const {
+    const int samples = 201;
+    PlotSeries paper{"paper (4)", 255, 255, 255, {}};
+    PlotSeries chosen{"in use", 255, 150, 60, {}};
+    for (int i = 0; i < samples; ++i) {
+        const float noise = static_cast<float>(i) / static_cast<float>(samples - 1);
+        paper.values.push_back(lightBand(noise, kPaperBandSharpness));
+        chosen.values.push_back(lightBand(noise, sharpness_));
+    }
+    const int slot = fresnelPlotShown() ? 1 : 0;
+    drawLinePlot(cornerPlotFrame(frame.width, frame.height, slot, 0.0f, 1.0f, 0.0f, 1.0f),
+                 {paper, chosen}, "bands by noise");
 }
 
 }  // namespace water

@@ -38,7 +38,7 @@ class CausticWater : public AnimatedWater {
     // The frame with the model chosen, or with caustics.compare the same frame twice: the bands
     // on the left, the photons on the right.
     void render(const Frame& frame, GpuTimer& timer) override;
-    // The comparison's labels.
+    // The comparison's labels, and the bands' plot (caustics.plot).
     void overlay(const Frame& frame) override;
 
   protected:
@@ -57,6 +57,7 @@ class CausticWater : public AnimatedWater {
     void drawPhotons();
     // The pool's net for the light under flat water (caustics.hpp), and as the uniform `net`.
     CausticNet net() const;
+    void drawBandPlot(const Frame& frame) const;
     void setNet(const Program& program) const;
     // The sun's two shadow maps (sun_shadows.hpp): the solids seen from the sun, and those under
     // the water seen along its light there; and their uniforms on a program.
@@ -68,7 +69,7 @@ class CausticWater : public AnimatedWater {
     int grid_ = 0, resolution_ = 0;
     float frequency_ = 0.0f, sharpness_ = 0.0f, intensity_ = 0.0f;
     glm::vec3 tint_{0.0f};
-    bool shadows_ = false, compare_ = false, sunShadows_ = false;
+    bool shadows_ = false, compare_ = false, sunShadows_ = false, plot_ = false;
 
     CausticsModel drawn_ = CausticsModel::Bands;  // the model of the frame being drawn
     int gridBuilt_ = -1;

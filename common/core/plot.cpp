@@ -1,5 +1,7 @@
 #include "common/core/plot.hpp"
 
+#include "common/core/slices.hpp"
+
 namespace water {
 
 float PlotFrame::column(float x) const {
@@ -12,6 +14,23 @@ float PlotFrame::row(float y) const {
 
 float PlotFrame::valueAtRow(float pixelRow) const {
     return yMax - (pixelRow - top) / height * (yMax - yMin);
+}
+
+PlotFrame cornerPlotFrame(int width, int height, int slot, float xMin, float xMax, float yMin,
+                          float yMax) {
+    constexpr int kTitleRoom = 20;  // the title's line above the plot
+    const PanelRow row = panelRow(width, height, 4);
+    const int plotWidth = (row.x[1] + row.size - row.x[0]) * 3 / 4;
+    const int plotHeight = row.size * 3 / 5;
+    const int top = row.y + kTitleRoom + slot * (plotHeight + kTitleRoom + 10);
+    return {static_cast<float>(width - row.x[0] - plotWidth),
+            static_cast<float>(top),
+            static_cast<float>(plotWidth),
+            static_cast<float>(plotHeight),
+            xMin,
+            xMax,
+            yMin,
+            yMax};
 }
 
 }  // namespace water

@@ -21,6 +21,12 @@ struct PlotFrame {
     float valueAtRow(float pixelRow) const;
 };
 
+// A plot in the top right corner of an image of width x height pixels, 1.5 panel places wide
+// (panelRow(width, height, 4), slices.hpp) and 0.6 of one high, with room for its title above.
+// Slot 0 is the first; slot 1 lies under it, for a second plot shown at the same time.
+PlotFrame cornerPlotFrame(int width, int height, int slot, float xMin, float xMax, float yMin,
+                          float yMax);
+
 // One curve: samples evenly spaced from xMin to xMax, drawn in an RGB colour.
 struct PlotSeries {
     std::string name;

@@ -26,3 +26,17 @@ TEST_CASE("plot: values map to pixels with yMax at the top, and back", "[plot]")
         CHECK(f.valueAtRow(f.row(y)) == Approx(y).margin(1e-6));
     }
 }
+
+TEST_CASE("plot: the corner's places at 640x360, the first over the second", "[plot]") {
+    // panelRow(640, 360, 4): margin 6, places of 144 at x = 6, 156, ...: 220 wide, 86 high.
+    const PlotFrame first = cornerPlotFrame(640, 360, 0, 0.0f, 90.0f, 0.0f, 1.0f);
+    CHECK(first.left == 414.0f);
+    CHECK(first.top == 26.0f);
+    CHECK(first.width == 220.0f);
+    CHECK(first.height == 86.0f);
+    CHECK(first.xMax == 90.0f);
+    const PlotFrame second = cornerPlotFrame(640, 360, 1, 0.0f, 1.0f, 0.0f, 1.0f);
+    CHECK(second.left == first.left);
+    CHECK(second.top == 142.0f);  // under the first and its title: 26 + 86 + 30
+    CHECK(second.top > first.top + first.height + 20.0f);
+}

@@ -179,7 +179,7 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
             failed="$failed ${name:0:2}"
         fi
     done
-    cmake --build "$build" --target image_compose -j 2
+    cmake --build "$build" --target image_compose docs_figures -j 2
 fi
 
 mkdir -p "$out"
@@ -230,6 +230,14 @@ while read -r chapter file size rectangle args; do
     echo "docs/images/$file  ($size, $rectangle of it, $(basename "$exe")${args:+ $args})"
     rendered=$((rendered + 1))
 done <<<"$crops"
+
+# The drawn figures (SVG, tools/docs_figures.cpp): chapter 02's cameras and clip planes from
+# the side, chapter 08's bands against the noise value; no GL, the same bytes every time.
+if [ -x "$build/bin/docs_figures" ]; then
+    "$build/bin/docs_figures" "$out" | sed 's|^wrote .*/docs/images/|docs/images/|'
+else
+    echo "render-docs: build/bin/docs_figures is not built; the drawn figures are kept" >&2
+fi
 
 # Strips: one view at several times, side by side under labels naming each time (made with
 # tools/image_compose), each frame cut to a rectangle first ("-": the whole frame).

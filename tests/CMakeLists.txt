@@ -628,6 +628,14 @@ add_test(NAME "docs: pages open with their comparison, exercises name what exist
 set_tests_properties("docs: pages open with their comparison, exercises name what exists"
     PROPERTIES LABELS cli)
 
+# The drawn figures of the pages (chapter 02's cameras, chapter 08's bands) are current.
+add_test(NAME "docs: the drawn figures are what tools/docs_figures draws"
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:docs_figures>
+        -DDOCS=${PROJECT_SOURCE_DIR}/docs/images -DWORK=${CMAKE_CURRENT_BINARY_DIR}/docs_figures
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_figures_test.cmake)
+set_tests_properties("docs: the drawn figures are what tools/docs_figures draws"
+    PROPERTIES LABELS cli)
+
 # The costs page (scripts/benchmark.sh makes it; these never measure): it has numbers for
 # every chapter there is and embeds its plots; and the script that writes it reads what
 # --benchmark prints and takes the medians and marks the misses as worked out by hand.

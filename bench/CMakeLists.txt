@@ -2,7 +2,7 @@
 
 # The noise volume: the literal reference (tests/noise_reference.hpp) against the fast
 # generator in chapters/03_noise/fast_noise.hpp (and the lesson, noise.cpp). Built at -O2, the
-# optimisation level of the SPEC's figures.
+# optimisation level of the figures on docs/performance.md.
 add_executable(bench_noise bench_noise.cpp)
 target_link_libraries(bench_noise PRIVATE lesson03_math water_warnings)
 target_compile_options(bench_noise PRIVATE -O2)

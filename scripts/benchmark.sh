@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Measures what SPEC's performance targets talk about, on this machine and driver, and makes
-# the costs page from it:
+# Measures what the course's performance targets talk about, on this machine and driver, and
+# makes the costs page from it (docs/performance.md):
 #   - start-up: each chapter, --headless --frames 1 at 1280x720, whole process: the median
 #     time, its ratio to chapter 01's in the same rounds, and the peak resident memory;
 #   - frame time: each chapter (and chapter 08 with caustics.model=photons), --benchmark N at

@@ -23,16 +23,16 @@ import textwrap
 
 # Frame budgets in U at 1280x720, by label ("NN" or "NN variant"), and where they come from.
 FRAME_BUDGETS = {
-    "02": (2.7, "SPEC"),
-    "03": (3.0, "SPEC, with the panels on"),
-    "08": (4.0, "SPEC, the complete scene"),
-    "08 photons": (5.0, "issue 13: the photons within 1.0 U of the bands"),
+    "02": (2.7, "the course's budget"),
+    "03": (3.0, "the course's budget, with the panels on"),
+    "08": (4.0, "the course's budget, the complete scene"),
+    "08 photons": (5.0, "the photons within 1.0 U of the bands"),
 }
-STARTUP_MAX_MS = 1000.0     # SPEC: the whole process under 1 s
-STARTUP_MAX_RATIO = 1.5     # SPEC: within 1.5x chapter 01's in the same run
-RESIDENT_MAX_MB = 200.0     # SPEC: resident memory <= 200 MB
-NOISE_MIN_SPEEDUP = 50.0    # SPEC: the generator >= 50x the literal reference in the same run
-NOISE_MAX_DIFFERENCE = 1e-5  # SPEC: values within 1e-5 of the reference
+STARTUP_MAX_MS = 1000.0     # the whole process under 1 s
+STARTUP_MAX_RATIO = 1.5     # within 1.5x chapter 01's in the same run
+RESIDENT_MAX_MB = 200.0     # resident memory <= 200 MB
+NOISE_MIN_SPEEDUP = 50.0    # the generator >= 50x the literal reference in the same run
+NOISE_MAX_DIFFERENCE = 1e-5  # values within 1e-5 of the reference
 
 # The passes from the bottom of a bar up, in the order a frame draws them; a pass not named
 # here goes on top, in the order the chapters print it.
@@ -425,7 +425,7 @@ def startup_section(results, repo):
         "so that the machine's load "
         "hits them alike; the time is the median wall time, the ratio the median of the rounds' "
         "ratios to chapter 01 in the same round, the resident memory the largest of the runs "
-        "(MB = 10^6 bytes), CPU time user + system of all threads. Targets (SPEC): under "
+        "(MB = 10^6 bytes), CPU time user + system of all threads. The course's targets: under "
         f"{STARTUP_MAX_MS / 1000:g} s, within {STARTUP_MAX_RATIO:g}× chapter 01's, at most "
         f"{RESIDENT_MAX_MB:g} MB.")
     out.append("")
@@ -475,7 +475,7 @@ def bench_section(results):
         "`build/bin/bench_noise` times chapter 03's generator (256³, zoom 32) against the literal "
         "one-call-per-texel reference in the same run; its headline is what a chapter pays in a "
         "fresh process (allocation and first touch included). `build/bin/bench_waves` does the "
-        "same for chapter 04's wave volume. Targets (SPEC, noise only): at least "
+        "same for chapter 04's wave volume. The course's targets (noise only): at least "
         f"{NOISE_MIN_SPEEDUP:g}× the reference, values within 10⁻⁵ of it.")
     out.append("")
     rows = []
@@ -535,13 +535,13 @@ def page(results, summary, repo):
         "",
         "## The unit U, and why ratios",
         "",
-        "SPEC's frame budgets are not in milliseconds but in calibration units U: one full-screen "
+        "The course's frame budgets are not in milliseconds but in calibration units U: one full-screen "
         "pass whose fragment shader takes one bilinear fetch from an RGBA8 texture of the frame's "
         "size and lights it with a diffuse and a Blinn-Phong term, the kind of work a chapter "
         "does for each pixel. Every `--benchmark` run times that pass first, in the same process, "
         "and prints every pass and the whole frame also in U (\"1.00 U = x ms\"). Absolute times "
         "differ several-fold between machines of the same kind and by a third from run to run on "
-        "one machine (issue 8, \"The calibration unit\"); a chapter's frame divided by the unit "
+        "one machine; a chapter's frame divided by the unit "
         "moves much less, because both suffer the same load. So a budget of 4.0 U means a frame "
         "that costs four screens of lit texturing: 60 frames per second or better wherever the "
         f"unit costs 4.1 ms or less. In this session 1 U was {min(units):.2f} to "

@@ -1,5 +1,5 @@
 # Renders the same arguments twice and requires the two PNG files to be identical, byte for
-# byte (SPEC: same arguments, machine and driver give the same image).
+# byte (the course promises: same arguments, machine and driver give the same image).
 # -DCHAPTER=exe -DARGS=list -DOUTPUT=prefix
 foreach(run 1 2)
     file(REMOVE "${OUTPUT}_${run}.png")

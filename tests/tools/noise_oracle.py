@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""An independent implementation of the noise volume, from the SPEC's definition alone
-(its own Mersenne Twister, the four stages as written), that checks an exported NRRD file.
+"""An independent implementation of the noise volume, from chapter 03's definition alone
+(docs/03_noise.md: its own Mersenne Twister, the four stages as written), that checks an
+exported NRRD file.
 
     noise_oracle.py FILE.nrrd        exit 0 if every value agrees within 1e-4
 

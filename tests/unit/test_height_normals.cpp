@@ -120,16 +120,16 @@ TEST_CASE("analytic wave normal: by hand, and against tiny central differences",
                       glm::vec3(0, 1, 0)) < 1e-6f);
 
     // The course paper's sum, heights scaled 0.3 and x' = 1.7 x: matches a fine central difference.
-    const std::vector<Wave> seed = paperWaves();
+    const std::vector<Wave> paper = paperWaves();
     const float heightScale = 0.3f, scale = 1.7f;
     for (float x : {-2.0f, 0.1f, 1.3f}) {
         for (float z : {-0.7f, 0.9f}) {
             const float t = 2.1f;
             const HeightField h = [&](float px, float pz) {
-                return heightScale * waveSum(seed, scale * px, scale * pz, t);
+                return heightScale * waveSum(paper, scale * px, scale * pz, t);
             };
             const float err = angleBetween(centralNormal(h, x, z, 1e-2f),
-                                           analyticWaveNormal(seed, x, z, t, heightScale, scale));
+                                           analyticWaveNormal(paper, x, z, t, heightScale, scale));
             INFO("x " << x << " z " << z << ": " << degrees(err) << " degrees");
             CHECK(degrees(err) < 0.01f);
         }

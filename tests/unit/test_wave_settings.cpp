@@ -12,15 +12,15 @@ TEST_CASE("wave settings: the course paper's waves by default, the rest zero", "
     Params params;
     WaveSettings s;
     declareWaveSettings(params, s, /*panelsByDefault=*/false);
-    const std::vector<Wave> seed = paperWaves();
-    REQUIRE(s.count == static_cast<int>(seed.size()));
-    for (std::size_t i = 0; i < seed.size(); ++i) {
-        CHECK(s.waves[i].amplitude == seed[i].amplitude);
-        CHECK(s.waves[i].directionDegrees == seed[i].directionDegrees);
-        CHECK(s.waves[i].spatialFrequency == seed[i].spatialFrequency);
-        CHECK(s.waves[i].timeFrequency == seed[i].timeFrequency);
+    const std::vector<Wave> paper = paperWaves();
+    REQUIRE(s.count == static_cast<int>(paper.size()));
+    for (std::size_t i = 0; i < paper.size(); ++i) {
+        CHECK(s.waves[i].amplitude == paper[i].amplitude);
+        CHECK(s.waves[i].directionDegrees == paper[i].directionDegrees);
+        CHECK(s.waves[i].spatialFrequency == paper[i].spatialFrequency);
+        CHECK(s.waves[i].timeFrequency == paper[i].timeFrequency);
     }
-    CHECK(s.waves[seed.size()].amplitude == 0.0f);
+    CHECK(s.waves[paper.size()].amplitude == 0.0f);
     CHECK(s.build.weight == 0.75f);
     CHECK(s.height == 0.25f);
     CHECK(s.grid == 32);

@@ -50,9 +50,9 @@ Steps neighbourSteps(const NoiseVolume& v) {
 }  // namespace
 
 TEST_CASE("the course paper's waves read exactly: crests, troughs and sampled values", "[waves]") {
-    const std::vector<Wave> seed = paperWaves();
-    REQUIRE(seed.size() == 3);
-    const Wave &w1 = seed[0], &w2 = seed[1], &w3 = seed[2];
+    const std::vector<Wave> paper = paperWaves();
+    REQUIRE(paper.size() == 3);
+    const Wave &w1 = paper[0], &w2 = paper[1], &w3 = paper[2];
     // W1 = 0.1 sin^2(t - 0.707x - 0.707z): at the origin sin^2(pi/2) = 1 at t = pi/2, 0 at t = 0.
     CHECK(waveHeight(w1, 0, 0, kPi / 2) == Approx(0.1f).margin(1e-6));
     CHECK(waveHeight(w1, 0, 0, 0) == Approx(0.0f).margin(1e-7));
@@ -69,7 +69,7 @@ TEST_CASE("the course paper's waves read exactly: crests, troughs and sampled va
     CHECK(waveHeight(w2, 2, 1, 0.5f) == Approx(-0.0334198f).margin(1e-6));
     CHECK(waveHeight(w3, 1, 0, 3) == Approx(1.231216f).margin(1e-6));
     // The sum at (0.5, -1, 2): 0.0502641 + W2 + W3 = 1.400612.
-    CHECK(waveSum(seed, 0.5f, -1, 2) == Approx(1.400612f).margin(2e-6));
+    CHECK(waveSum(paper, 0.5f, -1, 2) == Approx(1.400612f).margin(2e-6));
     CHECK(waveSum({}, 0.5f, -1, 2) == 0.0f);
     // The phase: u = t - omega (cos theta x + sin theta z) + c = 2 - 0.866*2 - 0.5*1 + 1.
     CHECK(wavePhase(w2, 2, 1, 2) == Approx(2.0f - 1.7320508f - 0.5f + 1.0f).margin(1e-6));
@@ -93,15 +93,15 @@ TEST_CASE(
     "the course paper's ranges come from the parameters: W1 [0,0.1], W2 [-0.05,0.05], "
     "W3 [0.05,1.35], sum [0,1.5]",
     "[waves]") {
-    const std::vector<Wave> seed = paperWaves();
-    const WaveRange r1 = waveRange(seed[0]), r2 = waveRange(seed[1]), r3 = waveRange(seed[2]);
+    const std::vector<Wave> paper = paperWaves();
+    const WaveRange r1 = waveRange(paper[0]), r2 = waveRange(paper[1]), r3 = waveRange(paper[2]);
     CHECK(r1.min == Approx(0.0f).margin(1e-7));
     CHECK(r1.max == Approx(0.1f));
     CHECK(r2.min == Approx(-0.05f));
     CHECK(r2.max == Approx(0.05f));
     CHECK(r3.min == Approx(0.05f));
     CHECK(r3.max == Approx(1.35f));
-    const WaveRange sum = waveSumRange(seed);
+    const WaveRange sum = waveSumRange(paper);
     CHECK(sum.min == Approx(0.0f).margin(1e-7));
     CHECK(sum.max == Approx(1.5f));
 }
@@ -146,12 +146,12 @@ TEST_CASE("waveRange holds for even and odd p, negative A, b inside and outside 
 }
 
 TEST_CASE("means: W1 0.05, W2 0, W3 0.55, analytic against a numeric average", "[waves]") {
-    const std::vector<Wave> seed = paperWaves();
+    const std::vector<Wave> paper = paperWaves();
     // E[sin^2] = 1/2; E[(s + 2)^3] = 8 + 6 E[s^2] = 11.
-    CHECK(waveMean(seed[0]) == Approx(0.05f));
-    CHECK(waveMean(seed[1]) == Approx(0.0f).margin(1e-7));
-    CHECK(waveMean(seed[2]) == Approx(0.55f));
-    CHECK(waveSumMean(seed) == Approx(0.6f));
+    CHECK(waveMean(paper[0]) == Approx(0.05f));
+    CHECK(waveMean(paper[1]) == Approx(0.0f).margin(1e-7));
+    CHECK(waveMean(paper[2]) == Approx(0.55f));
+    CHECK(waveSumMean(paper) == Approx(0.6f));
     // E[(s + b)^4] = b^4 + 6 b^2 E[s^2] + E[s^4] = b^4 + 3 b^2 + 3/8; b = 0.7: 0.2401 + 1.47 +
     // 0.375.
     CHECK(waveMean(makeWave(1, 0, 1, 1, 0, 0.7f, 4)) == Approx(2.0851f));
@@ -171,10 +171,10 @@ TEST_CASE("means: W1 0.05, W2 0, W3 0.55, analytic against a numeric average", "
     }
 }
 
-TEST_CASE("every seed wave repeats in t every 2 pi, W1 every pi; W1's wavelength is pi",
+TEST_CASE("every paper wave repeats in t every 2 pi, W1 every pi; W1's wavelength is pi",
           "[waves]") {
-    const std::vector<Wave> seed = paperWaves();
-    for (const Wave& w : seed) {
+    const std::vector<Wave> paper = paperWaves();
+    for (const Wave& w : paper) {
         CHECK(waveTimePeriod(w) == Approx(w.exponent == 2 ? kPi : 2 * kPi));
         for (float x : {-1.0f, 0.3f, 2.0f}) {
             for (float t : {0.0f, 0.9f, 4.0f}) {
@@ -184,23 +184,23 @@ TEST_CASE("every seed wave repeats in t every 2 pi, W1 every pi; W1's wavelength
         }
     }
     // W1 = 0.1 sin^2 repeats after pi, W2 and W3 only after 2 pi (after pi W2 changes sign).
-    CHECK(waveHeight(seed[0], 0.3f, 0.5f, 0.9f + kPi) ==
-          Approx(waveHeight(seed[0], 0.3f, 0.5f, 0.9f)).margin(1e-6));
-    CHECK(waveHeight(seed[1], 0.3f, 0.5f, 0.9f + kPi) ==
-          Approx(-waveHeight(seed[1], 0.3f, 0.5f, 0.9f)).margin(1e-6));
-    CHECK(std::abs(waveHeight(seed[2], 0.3f, 0.5f, 0.9f + kPi) -
-                   waveHeight(seed[2], 0.3f, 0.5f, 0.9f)) > 0.1f);
+    CHECK(waveHeight(paper[0], 0.3f, 0.5f, 0.9f + kPi) ==
+          Approx(waveHeight(paper[0], 0.3f, 0.5f, 0.9f)).margin(1e-6));
+    CHECK(waveHeight(paper[1], 0.3f, 0.5f, 0.9f + kPi) ==
+          Approx(-waveHeight(paper[1], 0.3f, 0.5f, 0.9f)).margin(1e-6));
+    CHECK(std::abs(waveHeight(paper[2], 0.3f, 0.5f, 0.9f + kPi) -
+                   waveHeight(paper[2], 0.3f, 0.5f, 0.9f)) > 0.1f);
     // Wavelength: W1 pi (half of sin's 2 pi), W2 and W3 2 pi; one wavelength along theta = 45°.
-    CHECK(waveWavelength(seed[0]) == Approx(kPi));
-    CHECK(waveWavelength(seed[1]) == Approx(2 * kPi));
+    CHECK(waveWavelength(paper[0]) == Approx(kPi));
+    CHECK(waveWavelength(paper[1]) == Approx(2 * kPi));
     const float d = kPi / std::sqrt(2.0f);
-    CHECK(waveHeight(seed[0], 0.4f + d, 0.1f + d, 1.0f) ==
-          Approx(waveHeight(seed[0], 0.4f, 0.1f, 1.0f)).margin(1e-6));
-    CHECK(std::abs(waveHeight(seed[0], 0.4f + d / 2, 0.1f + d / 2, 1.0f) -
-                   waveHeight(seed[0], 0.4f, 0.1f, 1.0f)) > 0.01f);
+    CHECK(waveHeight(paper[0], 0.4f + d, 0.1f + d, 1.0f) ==
+          Approx(waveHeight(paper[0], 0.4f, 0.1f, 1.0f)).margin(1e-6));
+    CHECK(std::abs(waveHeight(paper[0], 0.4f + d / 2, 0.1f + d / 2, 1.0f) -
+                   waveHeight(paper[0], 0.4f, 0.1f, 1.0f)) > 0.01f);
 }
 
-TEST_CASE("presets: seed first, each valid, looked up by name", "[waves]") {
+TEST_CASE("presets: paper first, each valid, looked up by name", "[waves]") {
     const auto& names = wavePresetNames();
     REQUIRE(names.size() >= 3);
     CHECK(names.front() == "paper");
@@ -348,24 +348,24 @@ TEST_CASE("fillWaveVolume agrees with the literal reference within 1e-5", "[wave
 
 TEST_CASE("fillWaveVolume: weight 0 and 1, in place, threads, reused storage", "[waves][volume]") {
     const NoiseVolume turbulence = turbulenceVolume(NoiseSize{16, 16, 16}, 3, 4);
-    const std::vector<Wave> seed = paperWaves();
+    const std::vector<Wave> paper = paperWaves();
     NoiseVolume out;
-    fillWaveVolume(turbulence, seed, WaveVolumeParams{8.0f, 1.0f, 0.0f}, out);
+    fillWaveVolume(turbulence, paper, WaveVolumeParams{8.0f, 1.0f, 0.0f}, out);
     CHECK(out.values == turbulence.values);
-    fillWaveVolume(turbulence, seed, WaveVolumeParams{8.0f, 1.0f, 1.0f}, out);
+    fillWaveVolume(turbulence, paper, WaveVolumeParams{8.0f, 1.0f, 1.0f}, out);
     // Waves only: the normalised sum, (sum - 0)/1.5 at texel (0, 0, 0).
     const float x0 = texelCentreToPool(0, 16, 8.0f);
-    CHECK(out.at(0, 0, 0) == Approx(waveSum(seed, x0, x0, 0.0f) / 1.5f).margin(1e-6));
+    CHECK(out.at(0, 0, 0) == Approx(waveSum(paper, x0, x0, 0.0f) / 1.5f).margin(1e-6));
     CHECK(*std::min_element(out.values.begin(), out.values.end()) >= 0.0f);
     CHECK(*std::max_element(out.values.begin(), out.values.end()) <= 1.0f);
 
     const WaveVolumeParams half{8.0f, 1.0f, 0.5f};
     NoiseVolume two, one;
-    fillWaveVolume(turbulence, seed, half, two, 2);
-    fillWaveVolume(turbulence, seed, half, one, 1);
+    fillWaveVolume(turbulence, paper, half, two, 2);
+    fillWaveVolume(turbulence, paper, half, one, 1);
     CHECK(one.values == two.values);
     NoiseVolume inPlace = turbulence;
-    fillWaveVolume(inPlace, seed, half, inPlace);
+    fillWaveVolume(inPlace, paper, half, inPlace);
     CHECK(inPlace.values == two.values);
     // The right size already: the same storage is refilled.
     const float* storage = two.values.data();
@@ -378,9 +378,9 @@ TEST_CASE("fillWaveVolume: weight 0 and 1, in place, threads, reused storage", "
     // No waves: the wave term is the flat 0.5.
     fillWaveVolume(turbulence, {}, half, out);
     CHECK(out.at(3, 4, 5) == Approx(0.5f * turbulence.at(3, 4, 5) + 0.25f));
-    CHECK_THROWS(fillWaveVolume(turbulence, seed, WaveVolumeParams{8.0f, 1.0f, 1.5f}, out));
-    CHECK_THROWS(fillWaveVolume(turbulence, seed, WaveVolumeParams{0.0f, 1.0f, 0.5f}, out));
-    CHECK_THROWS(fillWaveVolume(NoiseVolume{}, seed, half, out));
+    CHECK_THROWS(fillWaveVolume(turbulence, paper, WaveVolumeParams{8.0f, 1.0f, 1.5f}, out));
+    CHECK_THROWS(fillWaveVolume(turbulence, paper, WaveVolumeParams{0.0f, 1.0f, 0.5f}, out));
+    CHECK_THROWS(fillWaveVolume(NoiseVolume{}, paper, half, out));
 }
 
 TEST_CASE("the volume loops in time: slices D-1 and 0 are neighbours", "[waves][volume]") {
@@ -427,7 +427,7 @@ TEST_CASE("the mixed volume's mean from its parts matches the measured mean", "[
         INFO(preset);
         CHECK(waveVolumeMean(waves, params, turbulenceMean) == Approx(volumeMean(v)).margin(2e-6));
     }
-    // Seed: (1 - 0.7) m + 0.7 * (0.6 - 0) / 1.5.
+    // Paper: (1 - 0.7) m + 0.7 * (0.6 - 0) / 1.5.
     CHECK(waveVolumeMean(paperWaves(), params, 0.5f) == Approx(0.3f * 0.5f + 0.7f * 0.4f));
     // Height scale of the wave part: height * weight / (max - min) = 0.05 * 0.7 / 1.5.
     CHECK(waveVolumeHeightScale(paperWaves(), params, 0.05f) == Approx(0.05f * 0.7f / 1.5f));
@@ -503,8 +503,8 @@ TEST_CASE(
     "[waves]") {
     // W3 = 0.05 (sin + 2)^3 has 97% of the course paper preset's variance: the sum looks like one
     // wave.
-    const std::vector<double> seed = varianceShares(paperWaves());
-    CHECK(seed[2] > 0.95);
+    const std::vector<double> paper = varianceShares(paperWaves());
+    CHECK(paper[2] > 0.95);
     const std::vector<double> pool = varianceShares(poolWaves());
     REQUIRE(pool.size() == 8);
     for (double share : pool) {

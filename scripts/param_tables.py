@@ -10,6 +10,11 @@ BIN_DIR/chNN_name. Its table is what lies between the lines that start <!-- para
 and <!-- params end; everything else on the page is left as it is. Pages of chapters that do
 not exist yet are skipped; a chapter that exists must have its executable built and its page
 the two markers.
+
+A chapter that builds on another (BUILDS_ON MM in chapters/NN_name/CMakeLists.txt) lists only
+what it adds or changes: a parameter the chapter before it does not have, or has with another
+default, range, meaning or use; a line after the table counts the others and links to that
+chapter's table.
 """
 import pathlib
 import re
@@ -70,6 +75,34 @@ def table(rows):
     return "\n".join(out) + "\n"
 
 
+def builds_on(repo, chapter):
+    """The folder name of the chapter this one builds on (BUILDS_ON MM), or None."""
+    cmake = (repo / "chapters" / chapter / "CMakeLists.txt").read_text(encoding="utf-8")
+    match = re.search(r"BUILDS_ON\s+(\d\d)", cmake)
+    if not match:
+        return None
+    folders = sorted((repo / "chapters").glob(match.group(1) + "_*"))
+    if len(folders) != 1:
+        raise Problem(f"chapters/{chapter}: builds on chapter {match.group(1)}, which is not one folder")
+    return folders[0].name
+
+
+def chapter_table(rows, earlier_rows, earlier):
+    """The table of what a chapter adds or changes over `earlier` (a folder name), and a line
+    on the rest; the whole table when there is no earlier chapter."""
+    if earlier is None:
+        return table(rows)
+    before = {row["name"]: row for row in earlier_rows}
+    own = [row for row in rows if before.get(row["name"]) != row]
+    kept = len(rows) - len(own)
+    out = table(own) if own else ""
+    if kept:
+        out += ("\n" if own else "") + (
+            f"And {kept} parameter{'s' if kept != 1 else ''} of chapter {earlier[:2]}, unchanged: "
+            f"[its table]({earlier}.md#parameters); `--list-params` lists every one.\n")
+    return out
+
+
 def split_page(text, page):
     """(before, table, after) around the marker lines; before ends with the begin line."""
     lines = text.splitlines(keepends=True)
@@ -127,7 +160,14 @@ def main(argv):
                 raise Problem(f"{page.name}: {executable} is not built")
             text = page.read_text(encoding="utf-8")
             head, body, tail = split_page(text, page.name)
-            wanted = table(list_params(executable))
+            earlier = builds_on(repo, chapter)
+            earlier_rows = []
+            if earlier is not None:
+                earlier_exe = bin_dir / f"ch{earlier}"
+                if not earlier_exe.is_file():
+                    raise Problem(f"{page.name}: {earlier_exe} is not built")
+                earlier_rows = list_params(earlier_exe)
+            wanted = chapter_table(list_params(executable), earlier_rows, earlier)
         except Problem as problem:
             problems.append(str(problem))
             continue

@@ -4,6 +4,7 @@
 //       the frames in a row under a label bar; --difference adds a panel with the first two
 //       frames' difference amplified and prints its summary (mean, max, share changed)
 //   image_compose crop IN.png X Y W H OUT.png     a rectangle, rows from the top
+//   image_compose zoom IN.png FACTOR OUT.png      each pixel as a FACTOR x FACTOR block
 //   image_compose size IN.png                     prints WxH
 //   image_compose equal A.png B.png               every pixel the same, byte for byte
 //   image_compose check-split FRAME.png LEFT.png RIGHT.png
@@ -35,6 +36,7 @@ class Usage : public std::runtime_error {
 const char* const kUsage =
     "usage: image_compose side-by-side OUT.png LABEL A.png LABEL B.png ... [--difference]\n"
     "       image_compose crop IN.png X Y W H OUT.png\n"
+    "       image_compose zoom IN.png FACTOR OUT.png\n"
     "       image_compose size IN.png\n"
     "       image_compose equal A.png B.png\n"
     "       image_compose check-split FRAME.png LEFT.png RIGHT.png\n";
@@ -151,6 +153,10 @@ int run(const std::vector<std::string>& args) {
         const water::Image image = water::readPng(rest[0], 4);
         write(rest[5], water::crop(image, number(rest[1], "X"), number(rest[2], "Y"),
                                    number(rest[3], "W"), number(rest[4], "H")));
+        return 0;
+    }
+    if (command == "zoom" && rest.size() == 3) {
+        write(rest[2], water::zoom(water::readPng(rest[0], 4), number(rest[1], "FACTOR")));
         return 0;
     }
     if (command == "size" && rest.size() == 1) {

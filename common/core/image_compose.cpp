@@ -48,6 +48,23 @@ Image crop(const Image& image, int x, int y, int width, int height) {
     return part;
 }
 
+Image zoom(const Image& image, int factor) {
+    if (factor < 1) {
+        throw std::invalid_argument("cannot zoom by " + std::to_string(factor));
+    }
+    Image large = blank(image.width * factor, image.height * factor, image.channels);
+    const auto channels = static_cast<std::size_t>(image.channels);
+    for (int y = 0; y < large.height; ++y) {
+        for (int x = 0; x < large.width; ++x) {
+            std::copy_n(image.pixels.begin() +
+                            static_cast<std::ptrdiff_t>(offset(image, x / factor, y / factor)),
+                        channels,
+                        large.pixels.begin() + static_cast<std::ptrdiff_t>(offset(large, x, y)));
+        }
+    }
+    return large;
+}
+
 void paste(Image& target, const Image& source, int x, int y) {
     if (source.channels != target.channels || x < 0 || y < 0 || x + source.width > target.width ||
         y + source.height > target.height) {

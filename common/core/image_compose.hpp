@@ -17,6 +17,10 @@ constexpr int kLabelBarHeight = 24;
 // std::invalid_argument when it is empty or reaches outside the image.
 Image crop(const Image& image, int x, int y, int width, int height);
 
+// Each pixel as a `factor` x `factor` block (nearest neighbour), to show single pixels: an
+// edge's steps and its anti-aliasing. Throws std::invalid_argument for a factor below 1.
+Image zoom(const Image& image, int factor);
+
 // Copies `source` into `target` with its top-left corner at (x, y). Both must have the same
 // number of channels and the source must fit; throws std::invalid_argument otherwise.
 void paste(Image& target, const Image& source, int x, int y);

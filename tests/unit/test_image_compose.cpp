@@ -47,6 +47,19 @@ TEST_CASE("crop takes the rectangle, rows from the top", "[compose]") {
     CHECK_THROWS_AS(crop(image, 0, 0, 0, 1), std::invalid_argument);
 }
 
+TEST_CASE("zoom makes each pixel a block", "[compose]") {
+    const Image image = labelled(3, 2, 5);
+    const Image large = zoom(image, 3);
+    CHECK(large.width == 9);
+    CHECK(large.height == 6);
+    CHECK(pixel(large, 0, 0) == std::array<int, 4>{0, 0, 5, 255});
+    CHECK(pixel(large, 2, 2) == std::array<int, 4>{0, 0, 5, 255});
+    CHECK(pixel(large, 3, 2) == std::array<int, 4>{1, 0, 5, 255});
+    CHECK(pixel(large, 8, 5) == std::array<int, 4>{2, 1, 5, 255});
+    CHECK(zoom(image, 1).pixels == image.pixels);
+    CHECK_THROWS_AS(zoom(image, 0), std::invalid_argument);
+}
+
 TEST_CASE("paste puts a frame back where crop took it", "[compose]") {
     Image target = labelled(8, 8, 1);
     const Image source = labelled(3, 2, 9);

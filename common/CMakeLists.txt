@@ -13,6 +13,7 @@ add_library(water_core STATIC
     core/bitmap_font.cpp
     core/camera.cpp
     core/cli.cpp
+    core/color_space.cpp
     core/frame_clock.cpp
     core/image.cpp
     core/image_compose.cpp

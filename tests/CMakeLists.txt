@@ -19,6 +19,7 @@ add_executable(unit_tests
     unit/test_caustics.cpp
     unit/test_cli.cpp
     unit/test_cli_fuzz.cpp
+    unit/test_color_space.cpp
     unit/test_floating.cpp
     unit/test_fog.cpp
     unit/test_frame_clock.cpp

@@ -163,7 +163,7 @@ void writePng(const std::string& path, const Image& image) {
     }
 }
 
-Image halveImage(const Image& image) {
+Image halveImage(const Image& image, ColorSpace space) {
     const auto powerOfTwo = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
     if (!powerOfTwo(image.width) || !powerOfTwo(image.height) ||
         (image.width == 1 && image.height == 1)) {
@@ -190,10 +190,20 @@ Image halveImage(const Image& image) {
             const int x0 = x * stepX;
             const int y0 = y * stepY;
             for (std::size_t c = 0; c < channels; ++c) {
-                const int sum = at(x0, y0, c) + at(x0 + stepX - 1, y0, c) +
-                                at(x0, y0 + stepY - 1, c) + at(x0 + stepX - 1, y0 + stepY - 1, c);
                 // Four reads even for a 2x1 block (each pixel twice): the same mean.
-                half.pixels[out++] = static_cast<std::uint8_t>((sum + 2) / 4);
+                const int block[4] = {at(x0, y0, c), at(x0 + stepX - 1, y0, c),
+                                      at(x0, y0 + stepY - 1, c),
+                                      at(x0 + stepX - 1, y0 + stepY - 1, c)};
+                if (space == ColorSpace::Srgb && c < 3) {
+                    float light = 0.0f;
+                    for (const int value : block) {
+                        light += linearFromSrgbByte(static_cast<std::uint8_t>(value));
+                    }
+                    half.pixels[out++] = srgbByteFromLinear(light / 4.0f);
+                } else {
+                    const int sum = block[0] + block[1] + block[2] + block[3];
+                    half.pixels[out++] = static_cast<std::uint8_t>((sum + 2) / 4);
+                }
             }
         }
     }

@@ -1,6 +1,8 @@
 // 8-bit images in memory and as PNG files (stb_image_write / stb_image).
 #pragma once
 
+#include "common/core/color_space.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,7 +21,9 @@ struct Image {
 // rounded to the nearest value (a 2x1 or 1x2 block once a side is down to 1 pixel). The sides
 // must be powers of two, so every level covers the one above exactly; throws
 // std::invalid_argument otherwise, or for a 1x1 image, which has no next level.
-Image halveImage(const Image& image);
+// ColorSpace::Srgb averages the colour channels (the first three) as light: decoded, averaged,
+// encoded again, so that thin dark lines do not darken the distance (alpha as it is).
+Image halveImage(const Image& image, ColorSpace space = ColorSpace::Linear);
 
 // Writes a PNG through a temporary file of its own beside `path` (a unique name, created
 // exclusively) and a rename, so a failure leaves no file behind and no other file is touched.

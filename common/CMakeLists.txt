@@ -46,6 +46,7 @@ add_library(water_app STATIC
     app/calibration.cpp
     app/camera_input.cpp
     app/compare_mode.cpp
+    app/frame_target.cpp
     app/gl_diagnostics.cpp
     app/readback.cpp
     app/run_plan.cpp

@@ -62,6 +62,7 @@ add_executable(gl_tests
     gl/test_gpu_timer.cpp
     gl/test_noise_texture.cpp
     gl/test_parity_caustics.cpp
+    gl/test_parity_color_space.cpp
     gl/test_parity_fog.cpp
     gl/test_parity_height_normals.cpp
     gl/test_parity_lighting.cpp
@@ -78,7 +79,7 @@ catch_discover_tests(gl_tests TEST_PREFIX "gl: "
     PROPERTIES LABELS gl TIMEOUT ${WATER_TEST_TIMEOUT})
 
 # The run loop with a real window (its own executable: each run opens and closes GLFW).
-add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp)
+add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp gl/test_frame_target.cpp)
 target_link_libraries(run_loop_tests PRIVATE water_app glfw Catch2::Catch2 water_warnings)
 target_compile_definitions(run_loop_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
 # With Xlib, the test minimises the window as a window manager would (Xvfb has none).

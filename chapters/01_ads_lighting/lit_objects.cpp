@@ -1,6 +1,7 @@
 #include "chapters/01_ads_lighting/lit_objects.hpp"
 
 #include "chapters/01_ads_lighting/object_uniforms.hpp"
+#include "common/core/color_space.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -107,7 +108,9 @@ void LitObjects::render(const Frame& frame, GpuTimer& timer) {
     auto pass = timer.pass("scene");
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
-    glClearColor(0.06f, 0.07f, 0.09f, 1.0f);
+    // A display colour: cleared as the light that shows as it (the frame is encoded).
+    const glm::vec3 background = linearFromSrgb(glm::vec3(0.06f, 0.07f, 0.09f));
+    glClearColor(background.r, background.g, background.b, 1.0f);
     // Depth and stencil share each pixel's 32-bit word (GL_DEPTH24_STENCIL8): clearing
     // both lets the driver simply fill the buffer, where a clear of the depth alone must
     // read every word to keep its stencil bits. Nothing here uses the stencil.

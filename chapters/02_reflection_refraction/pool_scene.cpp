@@ -9,7 +9,8 @@
 namespace water {
 namespace {
 
-// RGB8 texels padded to RGBA8: four-byte texels are the ones a GPU fetches natively.
+// RGB8 texels padded to RGBA8: four-byte texels are the ones a GPU fetches natively. The tiles'
+// colours are display colours: stored as sRGB, sampled as linear light.
 Texture makeTileTexture2D(const Image& image) {
     Image rgba{image.width, image.height, 4, {}};
     rgba.pixels.reserve(image.pixels.size() / 3 * 4);
@@ -17,16 +18,17 @@ Texture makeTileTexture2D(const Image& image) {
         rgba.pixels.insert(rgba.pixels.end(),
                            {image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 255});
     }
-    return makeMipmappedTexture(rgba);
+    return makeMipmappedTexture(rgba, ColorSpace::Srgb);
 }
 
+// The sky's colours are display colours too: GL_SRGB8, decoded to linear light when sampled.
 Texture makeSkyTexture(const std::array<Image, 6>& faces) {
     Texture texture(GL_TEXTURE_CUBE_MAP);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int face = 0; face < 6; ++face) {
         const Image& image = faces[static_cast<std::size_t>(face)];
-        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face), 0, GL_RGB8,
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face), 0, GL_SRGB8,
                      image.width, image.height, 0, GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
     }
     texture.setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);

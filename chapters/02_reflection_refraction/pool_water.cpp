@@ -50,9 +50,11 @@ void PoolWater::setup(SetupContext& context) {
     // fails at start-up, and only the variants the settings need are ever compiled.
     pool_.emplace(skyFaces_.valid() ? skyFaces_.get() : makePoolSkyFaces());
     insets_.emplace(context.shaders);
-    reflection_.emplace(GL_RGBA8);
+    // Both hold linear light, stored sRGB-encoded: 8 bits with the precision in the darks that
+    // 8 linear bits lack (they would band there), encoded as drawn and decoded as sampled.
+    reflection_.emplace(GL_SRGB8_ALPHA8);
     // The refraction's depth is a texture: a water shader may ask what lies in front.
-    refraction_.emplace(GL_RGBA8, Framebuffer::Depth::Texture);
+    refraction_.emplace(GL_SRGB8_ALPHA8, Framebuffer::Depth::Texture);
 }
 
 void PoolWater::render(const Frame& frame, GpuTimer& timer) {

@@ -60,7 +60,7 @@ std::string CompareSwitch::previousChapter() const {
 
 void SplitRender::renderLessonOff(const Frame& frame, GpuTimer& timer) {
     if (!lessonOffTarget_) {
-        lessonOffTarget_.emplace(GL_RGBA8);
+        lessonOffTarget_.emplace(kFrameColorFormat);
     }
     lessonOffTarget_->resize(frame.width, frame.height);
     Frame off = frame;
@@ -90,7 +90,7 @@ void SplitRender::composeSplit(const Frame& frame, GpuTimer& timer) const {
     if (split.dividerWidth > 0) {
         glEnable(GL_SCISSOR_TEST);
         glScissor(split.dividerX, 0, split.dividerWidth, frame.height);
-        glClearColor(0.92f, 0.92f, 0.92f, 1.0f);
+        glClearColor(0.92f, 0.92f, 0.92f, 1.0f);  // on the encoded picture: a display grey
         glClear(GL_COLOR_BUFFER_BIT);
     }
     glClearColor(clearColor[0], clearColor[1], clearColor[2], clearColor[3]);

@@ -50,6 +50,8 @@ class SplitRender {
     // normal render. deltaTime is 0 so that a simulation steps once per frame, in the normal
     // update.
     void renderLessonOff(const Frame& frame, GpuTimer& timer);
+    // What renderLessonOff() drew.
+    const Framebuffer& lessonOffPicture() const { return *lessonOffTarget_; }
     // After the normal render: the left columns copied over from the lesson-off render, pixel for
     // pixel, and the divider. Leaves the frame's target bound.
     void composeSplit(const Frame& frame, GpuTimer& timer) const;

@@ -98,11 +98,8 @@ void Session::setUp() {
     SetupContext context{shaders_, options_};
     chapter_.setup(context);
 
-    // Headless frames go into an offscreen framebuffer of --size; windowed ones to the window.
-    if (plan_.headless) {
-        offscreen_.emplace(GL_RGBA8);
-        offscreen_->resize(options_.width, options_.height);
-    }
+    // Every frame is drawn offscreen (common/app/frame_target.hpp); a window's is copied to it.
+    frameTarget_.emplace();
     camera_.setView(plan_.startView);
     if (plan_.benchmark) {
         int width = options_.width;
@@ -116,18 +113,18 @@ void Session::setUp() {
     startClock_ = glfwGetTime();
 }
 
-// The surface this frame draws into and its size.
-void Session::chooseTarget(Frame& frame) const {
+// The surface this frame draws into and its size: headless --size, or the window's.
+void Session::chooseTarget(Frame& frame) {
     if (plan_.headless) {
         frame.width = options_.width;
         frame.height = options_.height;
-        frame.target = offscreen_->id();
-        return;
+    } else {
+        window_.framebufferSize(frame.width, frame.height);
+        // (Resized to 0x0 since waitForFrame() looked: drawn at 1x1, the next frame waits.)
+        frame.width = std::max(frame.width, 1);
+        frame.height = std::max(frame.height, 1);
     }
-    window_.framebufferSize(frame.width, frame.height);
-    // (Resized to 0x0 since waitForFrame() looked: drawn at 1x1, the next frame waits.)
-    frame.width = std::max(frame.width, 1);
-    frame.height = std::max(frame.height, 1);
+    frameTarget_->prepare(frame);
 }
 
 void Session::advanceClock(Frame& frame) {
@@ -161,7 +158,8 @@ void Session::placeCamera(Frame& frame) {
     frame.projection = camera_.projectionMatrix(frame.aspect());
 }
 
-// The chapter's update and render; in compare mode its lesson-off render first and the split.
+// The chapter's update and render, in linear light; in compare mode its lesson-off render first
+// and the split. Each picture is finished before the split puts the two together.
 void Session::render(const Frame& frame, bool split) {
     // Benchmarks finish every pass in odd frames (the cost of each pass) and none in even ones
     // (the cost of the whole frame, with the passes overlapping as usual), counted after the
@@ -169,17 +167,24 @@ void Session::render(const Frame& frame, bool split) {
     timer_.setFinishEachPass(plan_.benchmark && frame.index > 0 && (frame.index - 1) % 2 == 1);
     timer_.collect(false);
     if (split) {
+        frameTarget_->beginLinear();
         splitRender_.renderLessonOff(frame, timer_);
+        timer_.setPassPrefix("off:");
+        frameTarget_->finishPicture(splitRender_.lessonOffPicture(), timer_);
+        timer_.setPassPrefix("");
     }
+    frameTarget_->beginLinear();
     chapter_.update(frame);
     frame.bindTarget();
     chapter_.render(frame, timer_);
+    frameTarget_->finishPicture(frameTarget_->shown(), timer_);
     if (split) {
         splitRender_.composeSplit(frame, timer_);
     }
 }
 
-// The overlay labels (every frame) and the panel (in a window, or with --ui).
+// The overlay labels (every frame) and the panel (in a window, or with --ui), in display
+// colours over the encoded picture.
 void Session::drawUi(const Frame& frame, bool split) {
     auto scope = timer_.pass("ui");
     frame.bindTarget();
@@ -230,7 +235,8 @@ bool Session::checkErrors(long index) {
 void Session::finishFrame(const Frame& frame, std::chrono::steady_clock::time_point cpuStart) {
     const bool last = plan_.frameLimit > 0 && frame.index == plan_.frameLimit - 1;
     if (last && !options_.screenshot.empty()) {
-        writePng(options_.screenshot, readTarget(frame.target, frame.width, frame.height));
+        writePng(options_.screenshot,
+                 readTarget(frameTarget_->shown().id(), frame.width, frame.height));
         std::cout << "wrote " << std::filesystem::absolute(options_.screenshot).string() << " ("
                   << frame.width << "x" << frame.height << ")\n";
     }
@@ -239,6 +245,7 @@ void Session::finishFrame(const Frame& frame, std::chrono::steady_clock::time_po
         timer_.collect(true);
     }
     if (!plan_.headless) {
+        frameTarget_->present();
         window_.swapBuffers();
     }
     const double ms =

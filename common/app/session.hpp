@@ -6,6 +6,7 @@
 #include "common/app/calibration.hpp"
 #include "common/app/camera_input.hpp"
 #include "common/app/compare_mode.hpp"
+#include "common/app/frame_target.hpp"
 #include "common/app/gl_diagnostics.hpp"
 #include "common/app/run_plan.hpp"
 #include "common/app/ui.hpp"
@@ -45,7 +46,7 @@ class Session {
   private:
     void setUp();
     LoopStep waitForFrame() const;
-    void chooseTarget(Frame& frame) const;
+    void chooseTarget(Frame& frame);
     void advanceClock(Frame& frame);
     void handleInput();
     void placeCamera(Frame& frame);
@@ -70,7 +71,7 @@ class Session {
     UiLayer ui_;
     FrameClock clock_;
     SplitRender splitRender_;
-    std::optional<Framebuffer> offscreen_;
+    std::optional<FrameTarget> frameTarget_;
     Camera camera_;
     GpuTimer timer_;
     CameraInput cameraInput_;

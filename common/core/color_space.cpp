@@ -35,4 +35,12 @@ std::uint8_t srgbByteFromLinear(float linear) {
     return static_cast<std::uint8_t>(std::lround(srgbFromLinear(linear) * 255.0f));
 }
 
+glm::vec3 linearFromDisplayColor(glm::vec3 display) {
+    const auto light = [](float v) {
+        const float byte = std::floor(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+        return linearFromSrgbByte(static_cast<std::uint8_t>(byte));
+    };
+    return {light(display.r), light(display.g), light(display.b)};
+}
+
 }  // namespace water

@@ -24,4 +24,10 @@ float linearFromSrgbByte(std::uint8_t display);
 // Linear light encoded to the nearest display byte.
 std::uint8_t srgbByteFromLinear(float linear);
 
+// A colour parameter as the light it stands for. A colour parameter is a display colour: the
+// 8-bit colour the panel's picker shows (each channel round(255 v), halves up, as ImGui
+// rounds). Each channel is that byte, decoded, so the frame's encoding gives the byte back
+// exactly (0.5 shows as 128 on the picker, and in the frame).
+glm::vec3 linearFromDisplayColor(glm::vec3 display);
+
 }  // namespace water

@@ -10,6 +10,7 @@ void Frame::bindTarget() const {
 void drawSideBySide(const Frame& frame, Framebuffer& leftTarget,
                     const std::function<void(const Frame&)>& drawLeft,
                     const std::function<void(const Frame&)>& drawRight) {
+    leftTarget.setFormat(kFrameColorFormat);
     leftTarget.resize(frame.width, frame.height);
     Frame left = frame;
     left.target = leftTarget.id();

@@ -95,7 +95,7 @@ Texture makeTexture2D(int width, int height, int channels, const void* pixels, G
     return texture;
 }
 
-Texture makeMipmappedTexture(const Image& image) {
+Texture makeMipmappedTexture(const Image& image, ColorSpace space) {
     if (image.channels != 4) {
         throw std::invalid_argument("makeMipmappedTexture: needs 4 channels, got " +
                                     std::to_string(image.channels));
@@ -103,14 +103,15 @@ Texture makeMipmappedTexture(const Image& image) {
     Texture texture(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const GLint internal = space == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
     Image level = image;
     for (GLint index = 0;; ++index) {
-        glTexImage2D(GL_TEXTURE_2D, index, GL_RGBA8, level.width, level.height, 0, GL_RGBA,
+        glTexImage2D(GL_TEXTURE_2D, index, internal, level.width, level.height, 0, GL_RGBA,
                      GL_UNSIGNED_BYTE, level.pixels.data());
         if (level.width == 1 && level.height == 1) {
             break;
         }
-        level = halveImage(level);
+        level = halveImage(level, space);
     }
     // Bilinear within the nearest mip level: blending two levels (trilinear) costs a second
     // set of fetches for a difference hard to see (docs/performance.md).
@@ -166,6 +167,15 @@ void Framebuffer::resize(int width, int height, float scale) {
                                  std::to_string(height) + " is incomplete (status " +
                                  std::to_string(status) + ")");
     }
+}
+
+void Framebuffer::setFormat(GLenum colorFormat) {
+    if (colorFormat == colorFormat_) {
+        return;
+    }
+    colorFormat_ = colorFormat;
+    width_ = 0;  // the next resize() makes the attachments
+    height_ = 0;
 }
 
 void Framebuffer::bind() const {

@@ -84,20 +84,27 @@ Texture makeTexture2D(int width, int height, int channels, const void* pixels, G
 // An RGBA8 texture with its whole mip chain, each level made on the CPU by halveImage (so
 // `image` must have power-of-two sides and 4 channels): the same work glGenerateMipmap does,
 // done where its cost is known (docs/performance.md says what it saves at start-up).
-Texture makeMipmappedTexture(const Image& image);
+// ColorSpace::Srgb stores display colours as GL_SRGB8_ALPHA8: sampling decodes them to linear
+// light, and each level is the mean of the light above it.
+Texture makeMipmappedTexture(const Image& image, ColorSpace space);
 
 // An offscreen render target: a colour texture plus depth, resized to follow the window.
 class Framebuffer {
   public:
     enum class Depth { Hidden, Texture };  // a renderbuffer, or a texture shaders can read
-    // colorFormat: GL_RGBA8, GL_RGBA16F, GL_RGBA32F, ... Depth::Texture keeps the depth in a
-    // texture that shaders can read (depthTexture()), e.g. to tell what lies in front.
+    // colorFormat: GL_RGBA8, GL_SRGB8_ALPHA8 (linear light stored encoded: written with
+    // GL_FRAMEBUFFER_SRGB on, decoded when sampled), GL_RGBA16F, ... Depth::Texture keeps the
+    // depth in a texture that shaders can read (depthTexture()), e.g. to tell what lies in front;
+    // Depth::Hidden is a renderbuffer with a stencil (GL_DEPTH24_STENCIL8).
     explicit Framebuffer(GLenum colorFormat = GL_RGBA8, Depth depth = Depth::Hidden);
     // Reallocates the attachments when the size changes; cheap when it does not.
     // `scale` < 1 gives a lower resolution than the window (at least 1x1).
     void resize(int width, int height, float scale = 1.0f);
+    // Another colour format: the attachments are made again at the next resize().
+    void setFormat(GLenum colorFormat);
     void bind() const;  // binds it and sets the viewport to its size
     GLuint id() const { return fbo_.id(); }
+    GLenum colorFormat() const { return colorFormat_; }
     const Texture& color() const { return color_; }
     // The depth (window depth, 0 near .. 1 far) with Depth::Texture; an empty texture otherwise.
     const Texture& depthTexture() const { return depthTexture_; }

@@ -1,5 +1,7 @@
 #include "common/gl/shader.hpp"
 
+#include "common/core/color_space.hpp"
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -153,7 +155,8 @@ void Program::setParams(const Params& params) const {
                 set(p.name, *std::get<bool*>(p.target));
                 break;
             case ParamType::Color:
-                set(p.name, *std::get<glm::vec3*>(p.target));
+                // A display colour (what the panel's picker shows) becomes the light it is.
+                set(p.name, linearFromDisplayColor(*std::get<glm::vec3*>(p.target)));
                 break;
         }
     }

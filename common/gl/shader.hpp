@@ -42,7 +42,9 @@ class Program {
     // Binds `texture` to texture unit `unit` and points the sampler `sampler` at it.
     void setTexture(const std::string& sampler, const Texture& texture, int unit) const;
     // Every parameter whose `uniform` flag is set, under its own name ("light.intensity" is
-    // the member `intensity` of a uniform struct `light`).
+    // the member `intensity` of a uniform struct `light`). Colour parameters are display
+    // colours, as the panel's picker shows them: they reach the shader as linear light
+    // (linearFromDisplayColor), the one place where that happens.
     void setParams(const Params& params) const;
 
     // The files this program was built from, for hot reload.

@@ -20,6 +20,7 @@
 //   vec3 alongTheView(vec3 color)                   WATER_ALONG_THE_VIEW
 //       what lies between the camera and the surface does to it (chapter 06: fog).
 #include "02_reflection_refraction/water_surface.glsl"
+#include "common/color_space.glsl"
 
 #ifndef WATER_SHOWN_AS_IS
 bool shownAsIs(out vec4 color) {
@@ -70,14 +71,16 @@ vec3 alongTheView(vec3 color) {
 #endif
 
 void main() {
+    // The wireframe and the debug views are display colours: decoded, the frame's encoding
+    // gives them back as they are.
     vec4 shown;
     if (shownAsIs(shown)) {
-        fragColor = shown;
+        fragColor = vec4(linearFromSrgb(shown.rgb), shown.a);
         return;
     }
     vec3 n = surfaceNormal(worldPosition.xz);
     if (shownAsDebug(n, shown)) {
-        fragColor = shown;
+        fragColor = vec4(linearFromSrgb(shown.rgb), shown.a);
         return;
     }
     vec3 color = seenInTheSurface(projectedTexCoord(clipPosition), n);

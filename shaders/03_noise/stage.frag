@@ -1,6 +1,7 @@
 #version 330 core
 // One of the four stage panels. Random, block and smooth come as 2D slices made on the CPU;
 // the turbulence panel samples the 3D texture itself, as the water shader does.
+#include "common/color_space.glsl"
 in vec2 uv;
 
 // Which kind of panel is compiled in (PANEL_VOLUME, a define from the C++), so that each panel
@@ -28,5 +29,6 @@ void main() {
 #else
     float value = texture(sliceImage, st).r;
 #endif
-    fragColor = vec4(vec3(value), 1.0);
+    // The value as a grey of the display (decoded: the frame's encoding gives it back).
+    fragColor = vec4(linearFromSrgb(vec3(value)), 1.0);
 }

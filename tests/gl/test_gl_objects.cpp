@@ -98,7 +98,7 @@ TEST_CASE("a mipmapped texture holds the CPU's mip chain, level by level", "[gl]
     for (int i = 0; i < 8 * 4 * 4; ++i) {
         image.pixels.push_back(static_cast<std::uint8_t>((i * 37) % 251));
     }
-    const Texture texture = makeMipmappedTexture(image);
+    const Texture texture = makeMipmappedTexture(image, ColorSpace::Linear);
     glBindTexture(GL_TEXTURE_2D, texture.id());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     Image level = image;
@@ -119,7 +119,8 @@ TEST_CASE("a mipmapped texture holds the CPU's mip chain, level by level", "[gl]
     GLint minFilter = 0;
     glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &minFilter);
     CHECK(minFilter == GL_LINEAR_MIPMAP_NEAREST);
-    CHECK_THROWS_AS(makeMipmappedTexture(Image{4, 4, 3, std::vector<std::uint8_t>(48)}),
-                    std::invalid_argument);
+    CHECK_THROWS_AS(
+        makeMipmappedTexture(Image{4, 4, 3, std::vector<std::uint8_t>(48)}, ColorSpace::Linear),
+        std::invalid_argument);
     CHECK(glGetError() == GL_NO_ERROR);
 }

@@ -31,6 +31,17 @@ TEST_CASE("a display byte survives the round trip through linear light", "[color
     CHECK(srgbByteFromLinear(0.5f) == 188);  // 187.5 rounds up
 }
 
+TEST_CASE("a colour parameter is the byte the picker shows, decoded", "[color]") {
+    // 0.5 shows as 128 (127.5 rounds up), whose light is 0.2158605.
+    const glm::vec3 light = linearFromDisplayColor(glm::vec3(0.5f, 0.0f, 1.0f));
+    CHECK(light.r == Approx(0.2158605).margin(1e-6));
+    CHECK(srgbByteFromLinear(light.r) == 128);
+    CHECK(light.g == 0.0f);
+    CHECK(light.b == Approx(1.0f));
+    // Out of range: clamped.
+    CHECK(linearFromDisplayColor(glm::vec3(-1.0f, 2.0f, 0.25f)).y == Approx(1.0f));
+}
+
 TEST_CASE("a mip level of display colours is the mean of their light", "[color][image]") {
     // Black and white side by side: half the light is 188 on the display, not 128.
     const Image stripes{2, 1, 4, {0, 0, 0, 255, 255, 255, 255, 0}};

@@ -1,0 +1,34 @@
+// Where the run loop draws a frame, and how it reaches the PNG and the screen.
+//
+// Light is computed linear and encoded once, as it is written: the target is GL_SRGB8_ALPHA8
+// and GL_FRAMEBUFFER_SRGB is on while the chapter draws, so each pixel is encoded as it is
+// stored, with no pass of its own. The labels and the panel come last, with the encoding off:
+// ImGui draws display colours. The page that says why: docs/01_ads_lighting.md.
+#pragma once
+
+#include "common/gl/frame.hpp"
+#include "common/gl/gl_objects.hpp"
+#include "common/gl/gpu_timer.hpp"
+
+namespace water {
+
+class FrameTarget {
+  public:
+    FrameTarget();
+
+    // Makes the target of the frame's size, and points frame.target at it.
+    void prepare(Frame& frame);
+    // From here on what is drawn is linear light, encoded as it is stored.
+    void beginLinear() const;
+    // The encoding off: `picture` (the frame's target, or compare mode's other half) is done.
+    void finishPicture(const Framebuffer& picture, GpuTimer& timer);
+    // The frame's target: what the panel is drawn over and the screenshot reads.
+    const Framebuffer& shown() const { return shown_; }
+    // Copies the shown picture to the window, byte for byte.
+    void present() const;
+
+  private:
+    Framebuffer shown_;
+};
+
+}  // namespace water

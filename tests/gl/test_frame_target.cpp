@@ -1,0 +1,102 @@
+// The run loop's frame: linear light encoded to sRGB on its way to the PNG, colour parameters
+// decoded on their way to the shader. A chapter made for the test draws flat colours, through
+// the real run loop.
+#include "common/app/app.hpp"
+#include "common/core/image.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Left half: the clear colour, linear 0.5. Right half: `test.color` drawn unlit.
+class FlatChapter : public water::Chapter {
+  public:
+    water::ChapterInfo info() const override {
+        return {"98_frame_target", "frame target test", "flat colours", {}, {}};
+    }
+    void declare(water::Params& params) override {
+        params.addColor("test.color", &color_, {0.5f, 0.5f, 0.5f}, "a display colour");
+        params_ = &params;
+    }
+    void setup(water::SetupContext& context) override {
+        flat_ = &context.shaders.load("common/fullscreen.vert", "98_frame_target/flat.frag");
+        vertexArray_ = water::makeVertexArray();
+    }
+    void render(const water::Frame& frame, water::GpuTimer& /*timer*/) override {
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glBindVertexArray(vertexArray_.id());
+        glClearColor(0.5f, 0.5f, 0.5f, 1.0f);  // linear light
+        glClear(GL_COLOR_BUFFER_BIT);
+        glViewport(frame.width / 2, 0, frame.width - frame.width / 2, frame.height);
+        flat_->use();
+        flat_->setParams(*params_);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+
+  private:
+    glm::vec3 color_{0.0f};
+    const water::Params* params_ = nullptr;
+    const water::Program* flat_ = nullptr;
+    water::VertexArray vertexArray_;
+};
+
+void writeFile(const fs::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
+
+// The run loop's shaders, and the test chapter's own.
+std::string shaderRoot() {
+    const fs::path root = fs::temp_directory_path() / "water_frame_target_shaders";
+    fs::create_directories(root / "98_frame_target");
+    fs::create_directories(root / "common");
+    for (const char* file : {"fullscreen.vert", "calibration.frag"}) {
+        fs::copy_file(fs::path(WATER_SHADER_DIR) / "common" / file, root / "common" / file,
+                      fs::copy_options::overwrite_existing);
+    }
+    writeFile(root / "98_frame_target" / "flat.frag",
+              "#version 330 core\nuniform struct { vec3 color; } test;\nout vec4 fragColor;\n"
+              "void main() { fragColor = vec4(test.color, 1.0); }\n");
+    return root.string();
+}
+
+water::Image render(const std::vector<std::string>& settings) {
+    const std::string root = shaderRoot();
+    const std::string png = (fs::temp_directory_path() / "water_frame_target.png").string();
+    std::vector<std::string> args = {"frame_target_test", "--headless", "--size",       "96x64",
+                                     "--shaders",         root,         "--screenshot", png};
+    for (const std::string& setting : settings) {
+        args.insert(args.end(), {"--set", setting});
+    }
+    std::vector<char*> argv;
+    for (std::string& arg : args) {
+        argv.push_back(arg.data());
+    }
+    REQUIRE(water::runChapter(static_cast<int>(argv.size()), argv.data(),
+                              [] { return std::make_unique<FlatChapter>(); }) == 0);
+    return water::readPng(png, 4);
+}
+
+int red(const water::Image& image, int x, int y) {
+    return image.pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+                         static_cast<std::size_t>(x)) *
+                        4];
+}
+
+}  // namespace
+
+TEST_CASE("linear light reaches the PNG sRGB-encoded, a colour parameter as it is shown",
+          "[gl][run][color]") {
+    const water::Image image = render({});
+    // Linear 0.5 is 187.5 encoded: 188.
+    CHECK(red(image, 10, 30) == 188);
+    // The display colour 0.5 is the byte 128, whose light the encoding turns back into 128.
+    CHECK(red(image, 80, 30) == 128);
+}

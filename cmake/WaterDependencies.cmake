@@ -38,7 +38,7 @@ endif()
 # Debian's generator lives in the system Python, which may not be the first python3 on PATH.
 set(WATER_GLAD_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter that has the glad 2 generator")
 set(_glad_dir ${CMAKE_BINARY_DIR}/glad)
-set(_glad_args --api gl:core=3.3 --extensions GL_KHR_debug --out-path ${_glad_dir} --reproducible --quiet c)
+set(_glad_args --api gl:core=3.3 --extensions GL_KHR_debug,GL_ARB_copy_image --out-path ${_glad_dir} --reproducible --quiet c)
 if(NOT EXISTS ${_glad_dir}/src/gl.c OR NOT "${_glad_args}" STREQUAL "${WATER_GLAD_ARGS_USED}")
     execute_process(
         COMMAND ${WATER_GLAD_PYTHON} -m glad ${_glad_args}

@@ -30,6 +30,7 @@ target_link_libraries(water_core PUBLIC glm::glm Threads::Threads PRIVATE PkgCon
 target_compile_definitions(water_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 
 add_library(water_gl STATIC
+    gl/edge_smoothing.cpp
     gl/frame.cpp
     gl/frame_limits.cpp
     gl/gl_objects.cpp

@@ -887,15 +887,16 @@ water_cli_test(NAME "08 the caustics move" CHAPTER 08_caustics GL EXIT 0
     OTHER_ARGS --headless --size 320x180 --time 2.3 --view below --set caustics.model=photons
     CHECK "shot differs 0,120,320,60 other 0,120,320,60 2")
 # The comparison: its left half is the bands' picture, its right half the photons' (below
-# the labels).
+# the labels, and but for the 8 columns each side of the seam: the anti-aliasing that smooths
+# the whole frame looks that far along an edge, across the seam).
 water_cli_test(NAME "08 the comparison's halves" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
     OTHER_ARGS --headless --size 320x180 --time 2 --view below
-    CHECK "shot same 0,26,160,154 other 0,26,160,154 0")
+    CHECK "shot same 0,26,152,154 other 0,26,152,154 0")
 water_cli_test(NAME "08 the comparison's right half" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
     OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=photons
-    CHECK "shot same 160,26,160,154 other 160,26,160,154 0")
+    CHECK "shot same 168,26,152,154 other 168,26,152,154 0")
 water_cli_test(NAME "08 unknown caustics model" CHAPTER 08_caustics EXIT 2
     OUTPUT "caustics.model.*bands\\|photons" ARGS --headless --set caustics.model=rays)
 water_cli_test(NAME "08 resolution not a power of two" CHAPTER 08_caustics EXIT 2

@@ -2,6 +2,7 @@
 #include "common/app/app.hpp"
 
 #include "common/app/compare_mode.hpp"
+#include "common/app/frame_target.hpp"
 #include "common/app/gl_diagnostics.hpp"
 #include "common/app/run_plan.hpp"
 #include "common/app/session.hpp"
@@ -33,8 +34,10 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     const ChapterInfo info = chapter->info();
     Params params;
     chapter->declare(params);
+    FrameSettings frameSettings;
+    frameSettings.declare(params);
     CompareSwitch compare(info);
-    compare.declare(params);
+    compare.declare(params);  // last: the panel shows its note below it
 
     RunPlan plan;
     if (const std::optional<int> status =
@@ -53,7 +56,8 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     }
     // The session (and with it the shader library and the UI) goes before the chapter's GL
     // objects do, and those before the window and its context.
-    Session session(program, *chapter, info, params, compare, plan, *window, diagnostics);
+    Session session(program, *chapter, info, params, compare, frameSettings, plan, *window,
+                    diagnostics);
     return session.run();
 }
 

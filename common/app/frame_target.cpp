@@ -2,7 +2,15 @@
 
 namespace water {
 
-FrameTarget::FrameTarget() : shown_(kFrameColorFormat) {}
+void FrameSettings::declare(Params& params) {
+    params
+        .addBool("antialias", &antialias, true,
+                 "smooth the edges' steps after the frame is drawn (FXAA-like)")
+        .uniform = false;
+}
+
+FrameTarget::FrameTarget(const FrameSettings& settings, ShaderLibrary& shaders)
+    : settings_(settings), shown_(kFrameColorFormat), smoothing_(shaders) {}
 
 void FrameTarget::prepare(Frame& frame) {
     shown_.resize(frame.width, frame.height);
@@ -13,8 +21,12 @@ void FrameTarget::beginLinear() const {
     glEnable(GL_FRAMEBUFFER_SRGB);
 }
 
-void FrameTarget::finishPicture(const Framebuffer& /*picture*/, GpuTimer& /*timer*/) {
+void FrameTarget::finishPicture(const Framebuffer& picture, GpuTimer& timer) {
     glDisable(GL_FRAMEBUFFER_SRGB);
+    if (settings_.antialias) {
+        auto pass = timer.pass("antialias");
+        smoothing_.apply(picture);
+    }
 }
 
 void FrameTarget::present() const {

@@ -15,13 +15,14 @@
 namespace water {
 
 Session::Session(std::string program, Chapter& chapter, const ChapterInfo& info, Params& params,
-                 const CompareSwitch& compare, const RunPlan& plan, Window& window,
-                 GlDiagnostics& diagnostics)
+                 const CompareSwitch& compare, const FrameSettings& frameSettings,
+                 const RunPlan& plan, Window& window, GlDiagnostics& diagnostics)
     : program_(std::move(program)),
       chapter_(chapter),
       info_(info),
       params_(params),
       compare_(compare),
+      frameSettings_(frameSettings),
       plan_(plan),
       options_(plan.options),
       window_(window),
@@ -99,7 +100,7 @@ void Session::setUp() {
     chapter_.setup(context);
 
     // Every frame is drawn offscreen (common/app/frame_target.hpp); a window's is copied to it.
-    frameTarget_.emplace();
+    frameTarget_.emplace(frameSettings_, shaders_);
     camera_.setView(plan_.startView);
     if (plan_.benchmark) {
         int width = options_.width;
@@ -159,7 +160,8 @@ void Session::placeCamera(Frame& frame) {
 }
 
 // The chapter's update and render, in linear light; in compare mode its lesson-off render first
-// and the split. Each picture is finished before the split puts the two together.
+// and the split. Each picture is finished (its edges smoothed) before the split puts the two
+// together.
 void Session::render(const Frame& frame, bool split) {
     // Benchmarks finish every pass in odd frames (the cost of each pass) and none in even ones
     // (the cost of the whole frame, with the passes overlapping as usual), counted after the

@@ -37,8 +37,8 @@ LoopStep nextLoopStep(const WindowState& window);
 class Session {
   public:
     Session(std::string program, Chapter& chapter, const ChapterInfo& info, Params& params,
-            const CompareSwitch& compare, const RunPlan& plan, Window& window,
-            GlDiagnostics& diagnostics);
+            const CompareSwitch& compare, const FrameSettings& frameSettings, const RunPlan& plan,
+            Window& window, GlDiagnostics& diagnostics);
 
     // Runs the frames; returns the exit status (1 at the first OpenGL error of a headless run).
     int run();
@@ -63,6 +63,7 @@ class Session {
     const ChapterInfo& info_;
     Params& params_;
     const CompareSwitch& compare_;
+    const FrameSettings& frameSettings_;
     const RunPlan& plan_;
     const Options& options_;
     Window& window_;

@@ -183,4 +183,21 @@ void Framebuffer::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+void copyColorBytes(const Framebuffer& from, const Framebuffer& to) {
+    if (GLAD_GL_ARB_copy_image != 0) {
+        glCopyImageSubData(from.color().id(), GL_TEXTURE_2D, 0, 0, 0, 0, to.color().id(),
+                           GL_TEXTURE_2D, 0, 0, 0, 0, from.width(), from.height(), 1);
+        return;
+    }
+    const GLboolean encoding = glIsEnabled(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.id());
+    glBlitFramebuffer(0, 0, from.width(), from.height(), 0, 0, from.width(), from.height(),
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (encoding == GL_TRUE) {
+        glEnable(GL_FRAMEBUFFER_SRGB);
+    }
+}
+
 }  // namespace water

@@ -122,4 +122,9 @@ class Framebuffer {
     int height_ = 0;
 };
 
+// Copies the colour of `from` into `to` (same size, formats of the same bytes per texel, e.g.
+// GL_SRGB8_ALPHA8 into GL_RGBA8) byte for byte: no decoding, no encoding. glCopyImageSubData
+// where the driver has it (GL 4.3, ARB_copy_image), else a blit with GL_FRAMEBUFFER_SRGB off.
+void copyColorBytes(const Framebuffer& from, const Framebuffer& to);
+
 }  // namespace water

@@ -1,6 +1,6 @@
 // The run loop's frame: linear light encoded to sRGB on its way to the PNG, colour parameters
-// decoded on their way to the shader. A chapter made for the test draws flat colours, through
-// the real run loop.
+// decoded on their way to the shader, and the anti-aliasing switch. A chapter made for the test
+// draws flat colours and one slanted triangle, through the real run loop.
 #include "common/app/app.hpp"
 #include "common/core/image.hpp"
 
@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Left half: the clear colour, linear 0.5. Right half: `test.color` drawn unlit.
+// With test.triangle on: a black triangle on white instead.
 class FlatChapter : public water::Chapter {
   public:
     water::ChapterInfo info() const override {
@@ -23,16 +24,27 @@ class FlatChapter : public water::Chapter {
     }
     void declare(water::Params& params) override {
         params.addColor("test.color", &color_, {0.5f, 0.5f, 0.5f}, "a display colour");
+        params.addBool("test.triangle", &triangle_, false, "a black triangle on white").uniform =
+            false;
         params_ = &params;
     }
     void setup(water::SetupContext& context) override {
         flat_ = &context.shaders.load("common/fullscreen.vert", "98_frame_target/flat.frag");
+        slanted_ =
+            &context.shaders.load("98_frame_target/triangle.vert", "98_frame_target/black.frag");
         vertexArray_ = water::makeVertexArray();
     }
     void render(const water::Frame& frame, water::GpuTimer& /*timer*/) override {
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_CULL_FACE);
         glBindVertexArray(vertexArray_.id());
+        if (triangle_) {
+            glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            slanted_->use();
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            return;
+        }
         glClearColor(0.5f, 0.5f, 0.5f, 1.0f);  // linear light
         glClear(GL_COLOR_BUFFER_BIT);
         glViewport(frame.width / 2, 0, frame.width - frame.width / 2, frame.height);
@@ -43,8 +55,10 @@ class FlatChapter : public water::Chapter {
 
   private:
     glm::vec3 color_{0.0f};
+    bool triangle_ = false;
     const water::Params* params_ = nullptr;
     const water::Program* flat_ = nullptr;
+    const water::Program* slanted_ = nullptr;
     water::VertexArray vertexArray_;
 };
 
@@ -57,13 +71,23 @@ std::string shaderRoot() {
     const fs::path root = fs::temp_directory_path() / "water_frame_target_shaders";
     fs::create_directories(root / "98_frame_target");
     fs::create_directories(root / "common");
-    for (const char* file : {"fullscreen.vert", "calibration.frag"}) {
+    for (const char* file :
+         {"fullscreen.vert", "calibration.frag", "edge_smoothing.frag", "color_space.glsl"}) {
         fs::copy_file(fs::path(WATER_SHADER_DIR) / "common" / file, root / "common" / file,
                       fs::copy_options::overwrite_existing);
     }
     writeFile(root / "98_frame_target" / "flat.frag",
               "#version 330 core\nuniform struct { vec3 color; } test;\nout vec4 fragColor;\n"
               "void main() { fragColor = vec4(test.color, 1.0); }\n");
+    writeFile(root / "98_frame_target" / "black.frag",
+              "#version 330 core\nout vec4 fragColor;\n"
+              "void main() { fragColor = vec4(0.0, 0.0, 0.0, 1.0); }\n");
+    // Edges at slants that a pixel grid can only draw as steps.
+    writeFile(
+        root / "98_frame_target" / "triangle.vert",
+        "#version 330 core\n"
+        "const vec2 corners[3] = vec2[](vec2(-0.8, -0.7), vec2(0.7, -0.5), vec2(-0.1, 0.8));\n"
+        "void main() { gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0); }\n");
     return root.string();
 }
 
@@ -90,13 +114,34 @@ int red(const water::Image& image, int x, int y) {
                         4];
 }
 
+// Pixels neither black nor white: the steps smoothed into shades.
+int shadesOfGrey(const water::Image& image) {
+    int count = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+        count += image.pixels[i] > 0 && image.pixels[i] < 255 ? 1 : 0;
+    }
+    return count;
+}
+
 }  // namespace
 
 TEST_CASE("linear light reaches the PNG sRGB-encoded, a colour parameter as it is shown",
           "[gl][run][color]") {
-    const water::Image image = render({});
-    // Linear 0.5 is 187.5 encoded: 188.
-    CHECK(red(image, 10, 30) == 188);
-    // The display colour 0.5 is the byte 128, whose light the encoding turns back into 128.
-    CHECK(red(image, 80, 30) == 128);
+    for (const char* antialias : {"antialias=on", "antialias=off"}) {
+        INFO(antialias);
+        const water::Image image = render({antialias});
+        // Linear 0.5 is 187.5 encoded: 188.
+        CHECK(red(image, 10, 30) == 188);
+        // The display colour 0.5 is the light 0.214, which the encoding shows as 0.5 again.
+        CHECK(red(image, 80, 30) == 128);
+    }
+}
+
+TEST_CASE("the antialias switch smooths the steps of an edge", "[gl][run][antialias]") {
+    const int off = shadesOfGrey(render({"test.triangle=on", "antialias=off"}));
+    const int on = shadesOfGrey(render({"test.triangle=on", "antialias=on"}));
+    INFO("pixels in shades between black and white: off " << off << ", on " << on);
+    CHECK(off == 0);
+    // The triangle's three edges are about 200 pixels long at 96x64: most of their pixels.
+    CHECK(on > 100);
 }

@@ -1,0 +1,28 @@
+// Anti-aliased edges, made after a picture is drawn (shaders/common/edge_smoothing.frag): the
+// steps of each edge are found from the brightness of the pixels, and the pixels on them mixed
+// with their neighbours across the edge, as in FXAA. Chosen over multisampling for its cost on
+// a CPU rasteriser (docs/01_ads_lighting.md): two passes over the picture, the first
+// (five fetches a pixel) marks the edges in the stencil, the second smooths only those.
+#pragma once
+
+#include "common/gl/gl_objects.hpp"
+#include "common/gl/mesh.hpp"
+#include "common/gl/shader.hpp"
+
+namespace water {
+
+class EdgeSmoothing {
+  public:
+    explicit EdgeSmoothing(ShaderLibrary& shaders);
+    // Smooths the edges of `picture` (its colour GL_SRGB8_ALPHA8 or GL_RGBA8, its depth and
+    // stencil free to use) in place. Needs GL_FRAMEBUFFER_SRGB off: it writes display values.
+    void apply(const Framebuffer& picture);
+
+  private:
+    const Program* findEdges_;
+    const Program* smooth_;
+    Framebuffer bytes_;  // the picture's bytes, read while the picture is written
+    FullscreenTriangle triangle_;
+};
+
+}  // namespace water

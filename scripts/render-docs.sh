@@ -179,7 +179,7 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
             failed="$failed ${name:0:2}"
         fi
     done
-    cmake --build "$build" --target image_compose -j 2
+    cmake --build "$build" --target image_compose light_ramps -j 2
 fi
 
 mkdir -p "$out"
@@ -230,6 +230,18 @@ while read -r chapter file size rectangle args; do
     echo "docs/images/$file  ($size, $rectangle of it, $(basename "$exe")${args:+ $args})"
     rendered=$((rendered + 1))
 done <<<"$crops"
+
+# Figures drawn by the project's tools rather than a chapter (page 01: linear light).
+if wanted 01 && [ -x "$build/bin/light_ramps" ]; then
+    if "$build/bin/light_ramps" "$tmp/01_linear_light.png" >/dev/null; then
+        mv "$tmp/01_linear_light.png" "$out/01_linear_light.png"
+        echo "docs/images/01_linear_light.png  (light_ramps)"
+        rendered=$((rendered + 1))
+    else
+        echo "render-docs: docs/images/01_linear_light.png failed; kept the old one" >&2
+        failed="$failed 01"
+    fi
+fi
 
 # Strips: one view at several times, side by side under labels naming each time (made with
 # tools/image_compose), each frame cut to a rectangle first ("-": the whole frame).

@@ -3,3 +3,6 @@
 #                   check (scripts/compare.sh and the tests use it)
 add_executable(image_compose image_compose.cpp)
 target_link_libraries(image_compose PRIVATE water_core water_warnings)
+#   light_ramps     the figure of docs/01_ads_lighting.md on linear light (scripts/render-docs.sh)
+add_executable(light_ramps light_ramps.cpp)
+target_link_libraries(light_ramps PRIVATE water_core water_warnings)

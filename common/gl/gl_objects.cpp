@@ -183,8 +183,8 @@ void Framebuffer::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
-void copyColorBytes(const Framebuffer& from, const Framebuffer& to) {
-    if (GLAD_GL_ARB_copy_image != 0) {
+void copyColorBytes(const Framebuffer& from, const Framebuffer& to, ByteCopy how) {
+    if (how == ByteCopy::Fastest && GLAD_GL_ARB_copy_image != 0) {
         glCopyImageSubData(from.color().id(), GL_TEXTURE_2D, 0, 0, 0, 0, to.color().id(),
                            GL_TEXTURE_2D, 0, 0, 0, 0, from.width(), from.height(), 1);
         return;

@@ -124,3 +124,30 @@ TEST_CASE("a mipmapped texture holds the CPU's mip chain, level by level", "[gl]
         std::invalid_argument);
     CHECK(glGetError() == GL_NO_ERROR);
 }
+
+TEST_CASE("a colour copy keeps the bytes of an sRGB picture, by either way", "[gl][framebuffer]") {
+    test::requireGlContext();
+    Framebuffer picture(GL_SRGB8_ALPHA8);
+    picture.resize(4, 2);
+    std::vector<std::uint8_t> bytes;
+    for (int i = 0; i < 4 * 2 * 4; ++i) {
+        bytes.push_back(static_cast<std::uint8_t>((i * 53) % 256));
+    }
+    glBindTexture(GL_TEXTURE_2D, picture.color().id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    glEnable(GL_FRAMEBUFFER_SRGB);  // the blit turns it off for itself, and back on
+    for (const ByteCopy how : {ByteCopy::Fastest, ByteCopy::Blit}) {
+        Framebuffer copy(GL_RGBA8);
+        copy.resize(4, 2);
+        copyColorBytes(picture, copy, how);
+        std::vector<std::uint8_t> copied(bytes.size());
+        glBindTexture(GL_TEXTURE_2D, copy.color().id());
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, copied.data());
+        CHECK(copied == bytes);
+    }
+    CHECK(glIsEnabled(GL_FRAMEBUFFER_SRGB) == GL_TRUE);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    CHECK(glGetError() == GL_NO_ERROR);
+}

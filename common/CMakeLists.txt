@@ -13,6 +13,7 @@ add_library(water_core STATIC
     core/bitmap_font.cpp
     core/camera.cpp
     core/cli.cpp
+    core/color_space.cpp
     core/frame_clock.cpp
     core/image.cpp
     core/image_compose.cpp
@@ -29,6 +30,7 @@ target_link_libraries(water_core PUBLIC glm::glm Threads::Threads PRIVATE PkgCon
 target_compile_definitions(water_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 
 add_library(water_gl STATIC
+    gl/edge_smoothing.cpp
     gl/frame.cpp
     gl/frame_limits.cpp
     gl/gl_objects.cpp
@@ -45,6 +47,7 @@ add_library(water_app STATIC
     app/calibration.cpp
     app/camera_input.cpp
     app/compare_mode.cpp
+    app/frame_target.cpp
     app/gl_diagnostics.cpp
     app/readback.cpp
     app/run_plan.cpp

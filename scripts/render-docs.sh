@@ -179,7 +179,7 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
             failed="$failed ${name:0:2}"
         fi
     done
-    cmake --build "$build" --target image_compose docs_figures -j 2
+    cmake --build "$build" --target image_compose docs_figures light_ramps -j 2
 fi
 
 mkdir -p "$out"
@@ -237,6 +237,18 @@ if [ -x "$build/bin/docs_figures" ]; then
     "$build/bin/docs_figures" "$out" | sed 's|^wrote .*/docs/images/|docs/images/|'
 else
     echo "render-docs: build/bin/docs_figures is not built; the drawn figures are kept" >&2
+fi
+
+# Page 01's figure on linear light (tools/light_ramps).
+if wanted 01 && [ -x "$build/bin/light_ramps" ]; then
+    if "$build/bin/light_ramps" "$tmp/01_linear_light.png" >/dev/null; then
+        mv "$tmp/01_linear_light.png" "$out/01_linear_light.png"
+        echo "docs/images/01_linear_light.png  (light_ramps)"
+        rendered=$((rendered + 1))
+    else
+        echo "render-docs: docs/images/01_linear_light.png failed; kept the old one" >&2
+        failed="$failed 01"
+    fi
 fi
 
 # Strips: one view at several times, side by side under labels naming each time (made with

@@ -20,6 +20,7 @@ add_executable(unit_tests
     unit/test_cli.cpp
     unit/test_cli_fuzz.cpp
     unit/test_fast_noise.cpp
+    unit/test_color_space.cpp
     unit/test_floating.cpp
     unit/test_fog.cpp
     unit/test_frame_clock.cpp
@@ -66,6 +67,7 @@ add_executable(gl_tests
     gl/test_gpu_timer.cpp
     gl/test_noise_texture.cpp
     gl/test_parity_caustics.cpp
+    gl/test_parity_color_space.cpp
     gl/test_parity_fog.cpp
     gl/test_parity_height_normals.cpp
     gl/test_parity_lighting.cpp
@@ -82,7 +84,7 @@ catch_discover_tests(gl_tests TEST_PREFIX "gl: "
     PROPERTIES LABELS gl TIMEOUT ${WATER_TEST_TIMEOUT})
 
 # The run loop with a real window (its own executable: each run opens and closes GLFW).
-add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp)
+add_executable(run_loop_tests main.cpp gl/test_run_loop.cpp gl/test_frame_target.cpp)
 target_link_libraries(run_loop_tests PRIVATE water_app glfw Catch2::Catch2 water_warnings)
 target_compile_definitions(run_loop_tests PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
 # With Xlib, the test minimises the window as a window manager would (Xvfb has none).
@@ -925,15 +927,16 @@ water_cli_test(NAME "08 the caustics move" CHAPTER 08_caustics GL EXIT 0
     OTHER_ARGS --headless --size 320x180 --time 2.3 --view below --set caustics.model=photons
     CHECK "shot differs 0,120,320,60 other 0,120,320,60 2")
 # The comparison: its left half is the bands' picture, its right half the photons' (below
-# the labels).
+# the labels, and but for the 8 columns each side of the seam: the anti-aliasing that smooths
+# the whole frame looks that far along an edge, across the seam).
 water_cli_test(NAME "08 the comparison's halves" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
     OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=bands
-    CHECK "shot same 0,26,160,154 other 0,26,160,154 0")
+    CHECK "shot same 0,26,152,154 other 0,26,152,154 0")
 water_cli_test(NAME "08 the comparison's right half" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
     OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=photons
-    CHECK "shot same 160,26,160,154 other 160,26,160,154 0")
+    CHECK "shot same 168,26,152,154 other 168,26,152,154 0")
 water_cli_test(NAME "08 unknown caustics model" CHAPTER 08_caustics EXIT 2
     OUTPUT "caustics.model.*bands\\|photons" ARGS --headless --set caustics.model=rays)
 water_cli_test(NAME "08 resolution not a power of two" CHAPTER 08_caustics EXIT 2

@@ -6,6 +6,7 @@
 #include "common/app/calibration.hpp"
 #include "common/app/camera_input.hpp"
 #include "common/app/compare_mode.hpp"
+#include "common/app/frame_target.hpp"
 #include "common/app/gl_diagnostics.hpp"
 #include "common/app/run_plan.hpp"
 #include "common/app/ui.hpp"
@@ -36,8 +37,8 @@ LoopStep nextLoopStep(const WindowState& window);
 class Session {
   public:
     Session(std::string program, Chapter& chapter, const ChapterInfo& info, Params& params,
-            const CompareSwitch& compare, const RunPlan& plan, Window& window,
-            GlDiagnostics& diagnostics);
+            const CompareSwitch& compare, const FrameSettings& frameSettings, const RunPlan& plan,
+            Window& window, GlDiagnostics& diagnostics);
 
     // Runs the frames; returns the exit status (1 at the first OpenGL error of a headless run).
     int run();
@@ -45,7 +46,7 @@ class Session {
   private:
     void setUp();
     LoopStep waitForFrame() const;
-    void chooseTarget(Frame& frame) const;
+    void chooseTarget(Frame& frame);
     void advanceClock(Frame& frame);
     void handleInput();
     void placeCamera(Frame& frame);
@@ -62,6 +63,7 @@ class Session {
     const ChapterInfo& info_;
     Params& params_;
     const CompareSwitch& compare_;
+    const FrameSettings& frameSettings_;
     const RunPlan& plan_;
     const Options& options_;
     Window& window_;
@@ -70,7 +72,7 @@ class Session {
     UiLayer ui_;
     FrameClock clock_;
     SplitRender splitRender_;
-    std::optional<Framebuffer> offscreen_;
+    std::optional<FrameTarget> frameTarget_;
     Camera camera_;
     GpuTimer timer_;
     CameraInput cameraInput_;

@@ -98,7 +98,7 @@ TEST_CASE("a mipmapped texture holds the CPU's mip chain, level by level", "[gl]
     for (int i = 0; i < 8 * 4 * 4; ++i) {
         image.pixels.push_back(static_cast<std::uint8_t>((i * 37) % 251));
     }
-    const Texture texture = makeMipmappedTexture(image);
+    const Texture texture = makeMipmappedTexture(image, ColorSpace::Linear);
     glBindTexture(GL_TEXTURE_2D, texture.id());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     Image level = image;
@@ -119,7 +119,35 @@ TEST_CASE("a mipmapped texture holds the CPU's mip chain, level by level", "[gl]
     GLint minFilter = 0;
     glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &minFilter);
     CHECK(minFilter == GL_LINEAR_MIPMAP_NEAREST);
-    CHECK_THROWS_AS(makeMipmappedTexture(Image{4, 4, 3, std::vector<std::uint8_t>(48)}),
-                    std::invalid_argument);
+    CHECK_THROWS_AS(
+        makeMipmappedTexture(Image{4, 4, 3, std::vector<std::uint8_t>(48)}, ColorSpace::Linear),
+        std::invalid_argument);
+    CHECK(glGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE("a colour copy keeps the bytes of an sRGB picture, by either way", "[gl][framebuffer]") {
+    test::requireGlContext();
+    Framebuffer picture(GL_SRGB8_ALPHA8);
+    picture.resize(4, 2);
+    std::vector<std::uint8_t> bytes;
+    for (int i = 0; i < 4 * 2 * 4; ++i) {
+        bytes.push_back(static_cast<std::uint8_t>((i * 53) % 256));
+    }
+    glBindTexture(GL_TEXTURE_2D, picture.color().id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    glEnable(GL_FRAMEBUFFER_SRGB);  // the blit turns it off for itself, and back on
+    for (const ByteCopy how : {ByteCopy::Fastest, ByteCopy::Blit}) {
+        Framebuffer copy(GL_RGBA8);
+        copy.resize(4, 2);
+        copyColorBytes(picture, copy, how);
+        std::vector<std::uint8_t> copied(bytes.size());
+        glBindTexture(GL_TEXTURE_2D, copy.color().id());
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, copied.data());
+        CHECK(copied == bytes);
+    }
+    CHECK(glIsEnabled(GL_FRAMEBUFFER_SRGB) == GL_TRUE);
+    glDisable(GL_FRAMEBUFFER_SRGB);
     CHECK(glGetError() == GL_NO_ERROR);
 }

@@ -71,10 +71,12 @@ images="
 05  05_glints.png           1280x720 --view above
 05  05_strength1.png        640x360  --set normals.strength=1
 05  05_normals_threePoint.png 640x360 --view top --set normals.view=normals
+05  05_normals_forward.png  640x360  --view top --set normals.view=normals --set normals.method=forward
 05  05_normals_central.png  640x360  --view top --set normals.view=normals --set normals.method=central
 05  05_normals_analytic.png 640x360  --view top --set normals.view=normals --set normals.method=analytic
 05  05_normals_step8.png    640x360  --view top --set normals.view=normals --set normals.step=8
 05  05_error_threePoint.png 640x360  --view top --set normals.view=error --set waves.weight=1
+05  05_error_forward.png    640x360  --view top --set normals.view=error --set waves.weight=1 --set normals.method=forward
 05  05_error_central.png    640x360  --view top --set normals.view=error --set waves.weight=1 --set normals.method=central
 05  05_error_analytic.png   640x360  --view top --set normals.view=error --set waves.weight=1 --set normals.method=analytic
 05  05_error_tileable.png   640x360  --view top --set normals.view=error --set waves.weight=1 --set normals.method=central --set waves.tileable=on

@@ -114,16 +114,26 @@ images="
 08  thumb_08.png            320x180
 08  08_above.png            1280x720 --view above
 08  08_below.png            1280x720 --view below
-08  08_above_bands.png      640x360  --view above
+08  08_above_bands.png      640x360  --view above --set caustics.model=bands
 08  08_above_photons.png    640x360  --view above --set caustics.model=photons
-08  08_below_bands.png      640x360  --view below
+08  08_below_bands.png      640x360  --view below --set caustics.model=bands
 08  08_below_photons.png    640x360  --view below --set caustics.model=photons
 08  08_compare_above.png    640x360  --view above --set caustics.compare=on
 08  08_compare_below.png    640x360  --view below --set caustics.compare=on
-08  08_top_bands.png        640x360  --view top
+08  08_top_bands.png        640x360  --view top --set caustics.model=bands
 08  08_top_photons.png      640x360  --view top --set caustics.model=photons
 08  08_top_photons_flat.png 640x360  --view top --set caustics.model=photons --set waves.height=0
 08  08_top_photons_noshadows.png 640x360 --view top --set caustics.model=photons --set caustics.shadows=off
+# Before and after: a scene after the course paper (its waves, steep normals, noise on the
+# water, the bands, no sun shadows, no anti-aliasing) and the finished chapter (defaults).
+08  08_before_above.png     640x360  --view above --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
+08  08_before_top.png       640x360  --view top --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
+08  08_before_below.png     640x360  --view below --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
+08  08_before_up.png        640x360  --view up --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
+08  08_after_above.png      640x360  --view above
+08  08_after_top.png        640x360  --view top
+08  08_after_below.png      640x360  --view below
+08  08_after_up.png         640x360  --view up
 # (the dive's frames give their own --time, which overrides the fixed one)
 08  08_dive_t0.png          640x360  --view dive --time 0
 08  08_dive_t2_85.png       640x360  --view dive --time 2.85
@@ -143,11 +153,11 @@ crops="
 06  06_floor_none.png       1280x720 360,120,560,480  --view top --set fresnel.plot=off --set fresnel.model=constant --set water.reflectivity=0 --set water.tintStrength=0 --set lighting.specular=0 --set noise.onWater=0 --set distortion.strength=0
 06  06_floor_projective.png 1280x720 360,120,560,480  --view top --set fresnel.plot=off --set fresnel.model=constant --set water.reflectivity=0 --set water.tintStrength=0 --set lighting.specular=0 --set noise.onWater=0
 06  06_floor_textbook.png   1280x720 360,120,560,480  --view top --set fresnel.plot=off --set fresnel.model=constant --set water.reflectivity=0 --set water.tintStrength=0 --set lighting.specular=0 --set noise.onWater=0 --set distortion.model=textbook
-08  08_bands_sharpness1.png 1280x720 500,420,640,300  --view below --set caustics.sharpness=1
-08  08_bands_sharpness4.png 1280x720 500,420,640,300  --view below
-08  08_bands_sharpness16.png 1280x720 500,420,640,300 --view below --set caustics.sharpness=16
-08  08_bands_frequency2.png 1280x720 500,420,640,300  --view below --set caustics.frequency=2
-08  08_bands_frequency32.png 1280x720 500,420,640,300 --view below --set caustics.frequency=32
+08  08_bands_sharpness1.png 1280x720 500,420,640,300  --view below --set caustics.model=bands --set caustics.sharpness=1
+08  08_bands_sharpness4.png 1280x720 500,420,640,300  --view below --set caustics.model=bands
+08  08_bands_sharpness16.png 1280x720 500,420,640,300 --view below --set caustics.model=bands --set caustics.sharpness=16
+08  08_bands_frequency2.png 1280x720 500,420,640,300  --view below --set caustics.model=bands --set caustics.frequency=2
+08  08_bands_frequency32.png 1280x720 500,420,640,300 --view below --set caustics.model=bands --set caustics.frequency=32
 08  08_photons_floor.png    1280x720 500,420,640,300  --view below --set caustics.model=photons
 08  08_photons_grid96.png   1280x720 350,80,580,584   --view top --set caustics.model=photons
 08  08_photons_grid32.png   1280x720 350,80,580,584   --view top --set caustics.model=photons --set caustics.grid=32

@@ -933,6 +933,34 @@ water_cli_test(NAME "08 the comparison's halves" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
     OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=bands
     CHECK "shot same 0,26,152,154 other 0,26,152,154 0")
+# The complete scene read as a pool, at 960x540 and --time 2 (the frame a student first sees,
+# as chapter 08's defaults draw it). From the top: no broad stripes over the pool (the standard
+# deviation of the pool's column means). Below: a sunlit pool, not murky teal (mean luminance).
+# The caustics show: against caustics.intensity=0 (flat water's even light), a share of each
+# view changes by more than 8 levels. Twice the light gathered, with nothing absorbed on the
+# way: the floor does not turn red (the light is multiplied, never made negative).
+water_cli_test(NAME "08 from the top, no stripes over the pool" CHAPTER 08_caustics GL EXIT 0
+    ARGS --headless --size 960x540 --time 2 --view top
+    CHECK "shot stripes 280,80,400,400 12")
+water_cli_test(NAME "08 below, a sunlit pool" CHAPTER 08_caustics GL EXIT 0
+    ARGS --headless --size 960x540 --time 2 --view below
+    CHECK "shot luminance 0,0,960,540 80")
+foreach(view_share above:0.025 top:0.12 below:0.35)
+    string(REPLACE ":" ";" pair "${view_share}")
+    list(GET pair 0 view)
+    list(GET pair 1 share)
+    water_cli_test(NAME "08 the caustics show, ${view}" CHAPTER 08_caustics GL EXIT 0
+        ARGS --headless --size 960x540 --time 2 --view ${view}
+        OTHER_ARGS --headless --size 960x540 --time 2 --view ${view}
+            --set caustics.intensity=0
+        CHECK "shot changed 0,0,960,540 other 8 ${share}")
+endforeach()
+water_cli_test(NAME "08 twice the gathered light turns no floor red" CHAPTER 08_caustics GL EXIT 0
+    ARGS --headless --size 960x540 --time 2 --view below --set caustics.intensity=2
+        --set underwater.model=off
+    OTHER_ARGS --headless --size 960x540 --time 2 --view below --set caustics.intensity=0
+        --set underwater.model=off
+    CHECK "shot newred 0,400,960,140 other 0")
 water_cli_test(NAME "08 the comparison's right half" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --view below --set caustics.compare=on
     OTHER_ARGS --headless --size 320x180 --time 2 --view below --set caustics.model=photons

@@ -63,10 +63,12 @@ void OpticalWater::declare(Params& params) {
     params.addChoice("underwater.model", &underwaterModel_, {"off", "fog", "beerLambert"},
                      UnderwaterModel::BeerLambert,
                      "in the water: nothing, exp fog, or per-channel absorption");
-    params.addColor("underwater.fogColor", &waterFog_, {0.06f, 0.3f, 0.36f},
+    // A well-kept pool's water is close to clear water: Pope and Fry's absorption as it is
+    // (absorption 1), and the light it scatters towards the eye a sunlit cyan.
+    params.addColor("underwater.fogColor", &waterFog_, {0.1f, 0.45f, 0.55f},
                     "the colour the water scatters back");
     params.addFloat("underwater.fogDensity", &waterDensity_, 0.15f, 0.0f, 2.0f, "fog: per metre");
-    params.addFloat("underwater.absorption", &absorption_, 2.0f, 0.0f, 20.0f,
+    params.addFloat("underwater.absorption", &absorption_, 1.0f, 0.0f, 20.0f,
                     "beerLambert: times clear water's sigma (0.34, 0.057, 0.009 per m)");
 }
 

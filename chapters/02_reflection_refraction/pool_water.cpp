@@ -214,9 +214,12 @@ void PoolWater::drawInsets(const Frame& frame, GpuTimer& timer) const {
     frame.bindTarget();
 }
 
-const Program& PoolWater::solidsProgram(Side side, bool matte) const {
+const Program& PoolWater::solidsProgram(Side side, bool matte, bool bothSides) const {
     ShaderDefines defines;
-    defines.set("WATER_SIDE", side == Side::Water).set("MATTE", matte).add(shaderDefines());
+    defines.set("WATER_SIDE", side == Side::Water)
+        .set("BOTH_SIDES", bothSides)
+        .set("MATTE", matte)
+        .add(shaderDefines());
     return shaders_->load("02_reflection_refraction/scene.vert", sceneFragment(), defines);
 }
 
@@ -231,8 +234,9 @@ void PoolWater::drawSolids(const WorldView& world, Pass pass, bool below) {
     // What the pass looks at: the refraction the side beyond the surface, the reflection and
     // the camera's own view the camera's side.
     const Side side = (pass == Pass::Refraction) != below ? Side::Water : Side::Air;
-    const Program& solids = solidsProgram(side, false);
-    const Program& matte = solidsProgram(side, true);
+    const bool bothSides = world.clipPlane == kKeepEverything;
+    const Program& solids = solidsProgram(side, false, bothSides);
+    const Program& matte = solidsProgram(side, true, bothSides);
     const Program& sky = skyProgram();
     // The parameters, the pass and the real camera's side go to all three programs: a later
     // chapter's steps of the shaders may read them.

@@ -116,7 +116,8 @@ class PoolWater : public Chapter {
 
     // The solids' program of one side of the surface, and its variant without the specular
     // term for the parts whose highlight is too faint to see (PoolScene::drawSolids); the sky's.
-    const Program& solidsProgram(Side side, bool matte) const;
+    // bothSides: the pass draws both sides of the surface (a camera diving through it).
+    const Program& solidsProgram(Side side, bool matte, bool bothSides = false) const;
     const Program& skyProgram() const;
 
     // Values come from declare(); the members only hold them.

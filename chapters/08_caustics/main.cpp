@@ -17,9 +17,8 @@ class Caustics final : public water::CausticWater {
     water::ChapterInfo info() const override {
         return {"08_caustics",
                 "08 Caustics",
-                "Caustics - the course paper's light bands and light gathered along refracted rays "
-                "- and "
-                "the complete scene, above and below.",
+                "Caustics - the course paper's light bands and light gathered along refracted "
+                "rays - and the complete scene, above and below.",
                 views(),
                 {},
                 {{"caustics.model=bands", "caustics.intensity=0", "caustics.compare=off",

@@ -1,0 +1,117 @@
+"""MkDocs hooks of the course site (mkdocs.yml: hooks): the navigation, links out of docs/,
+and the site's own copy of KaTeX.
+
+- The navigation is made from docs/ when mkdocs.yml has none: the index (README.md), the
+  chapters in order (NN_name.md), then the glossary, the costs page, adding a chapter, and any
+  other page, so a new chapter's page is in the menu without editing mkdocs.yml.
+- A link from a page to a file outside docs/ (../chapters/05_wave_normals/main.cpp,
+  ../README.md) has no page on the site: it becomes the file's repository path as code.
+- KaTeX (Debian's libjs-katex, under /usr/share/javascript/katex, or KATEX_DIR) and the small
+  script that calls it are copied into the site, under assets/katex/: nothing is loaded from
+  another host.
+"""
+
+import os
+import re
+import shutil
+
+from mkdocs.exceptions import PluginError
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+KATEX_DIR = os.environ.get("KATEX_DIR", "/usr/share/javascript/katex")
+# Each file of the site's assets/katex/ and where the package may have it.
+KATEX_FILES = {
+    "katex.min.js": ["katex.min.js", "katex.js"],
+    "katex.min.css": ["katex.min.css", "katex.css"],
+    "auto-render.js": ["contrib/auto-render.min.js", "contrib/auto-render.js"],
+}
+AFTER_CHAPTERS = ["glossary.md", "performance.md", "adding_a_chapter.md"]
+
+_CHAPTER = re.compile(r"^(\d\d)_\w+\.md$")
+# [text](target) or [text](target "title"), not an image: ![alt](...) keeps its target.
+_LINK = re.compile(r"(?<!!)\[((?:[^\[\]]|\[[^\]]*\])*)\]\(\s*<?([^)\s>]+)>?(\s+\"[^\"]*\")?\s*\)")
+_FENCE = re.compile(r"^(\s*)(```|~~~)")
+
+
+def _title(path, fallback):
+    """A page's first heading, up to a colon: "07 — Animated water" for the menu."""
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("# "):
+                return line[2:].strip().split(":")[0].strip()
+    return fallback
+
+
+def on_config(config, **kwargs):
+    if config.get("nav"):
+        return config
+    docs = config["docs_dir"]
+    pages = sorted(p for p in os.listdir(docs) if p.endswith(".md"))
+    nav = []
+    if "README.md" in pages:
+        nav.append({"Chapters": "README.md"})
+    chapters = [p for p in pages if _CHAPTER.match(p)]
+    rest = [p for p in AFTER_CHAPTERS if p in pages]
+    rest += [p for p in pages if p not in chapters and p not in rest and p != "README.md"]
+    for p in chapters + rest:
+        nav.append({_title(os.path.join(docs, p), p[:-3]): p})
+    config["nav"] = nav
+    return config
+
+
+def _outside(target, page_dir, docs_dir):
+    """The repository path of a relative link's file when it lies outside docs/, else None."""
+    if re.match(r"^[a-z][a-z0-9+.-]*:", target, re.I) or target.startswith(("#", "/")):
+        return None
+    path = target.split("#")[0].split("?")[0]
+    if not path:
+        return None
+    full = os.path.normpath(os.path.join(page_dir, path))
+    if full == docs_dir or full.startswith(docs_dir + os.sep):
+        return None
+    repo = os.path.dirname(docs_dir)
+    return os.path.relpath(full, repo).replace(os.sep, "/")
+
+
+def on_page_markdown(markdown, page, config, **kwargs):
+    docs_dir = os.path.normpath(config["docs_dir"])
+    page_dir = os.path.dirname(os.path.join(docs_dir, page.file.src_path))
+
+    def rewrite(m):
+        text, target = m.group(1), m.group(2)
+        repo_path = _outside(target, page_dir, docs_dir)
+        if repo_path is None:
+            return m.group(0)
+        plain = text.strip("`")
+        if plain == repo_path or plain.rstrip("/") == repo_path.rstrip("/"):
+            return "`%s`" % repo_path
+        return "%s (`%s`)" % (text, repo_path)
+
+    out, fenced = [], None
+    for line in markdown.split("\n"):
+        fence = _FENCE.match(line)
+        if fence:
+            if fenced is None:
+                fenced = fence.group(2)
+            elif fence.group(2) == fenced:
+                fenced = None
+            out.append(line)
+            continue
+        out.append(line if fenced else _LINK.sub(rewrite, line))
+    return "\n".join(out)
+
+
+def on_post_build(config, **kwargs):
+    dest = os.path.join(config["site_dir"], "assets", "katex")
+    if os.path.isdir(dest):
+        shutil.rmtree(dest)
+    os.makedirs(dest)
+    for name, sources in KATEX_FILES.items():
+        found = [os.path.join(KATEX_DIR, s) for s in sources
+                 if os.path.isfile(os.path.join(KATEX_DIR, s))]
+        if not found:
+            raise PluginError("no %s in %s: install libjs-katex (or set KATEX_DIR)"
+                              % (" or ".join(sources), KATEX_DIR))
+        shutil.copyfile(found[0], os.path.join(dest, name))
+    shutil.copytree(os.path.join(KATEX_DIR, "fonts"), os.path.join(dest, "fonts"))
+    shutil.copyfile(os.path.join(HERE, "katex-init.js"), os.path.join(dest, "katex-init.js"))

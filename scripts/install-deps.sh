@@ -13,6 +13,8 @@ packages=(
     catch2 libstb-dev                       # tests, PNG output
     libgl-dev libgl1-mesa-dri libglx-mesa0  # OpenGL, with Mesa's llvmpipe for no-GPU machines
     xvfb xauth                              # a virtual display for headless runs
+    mkdocs mkdocs-material python3-pymdownx # the course site (scripts/build-site.sh) and
+    libjs-katex                             # its formulas, KaTeX served from the site
 )
 if [ $# -gt 0 ]; then
     packages=("$@")

@@ -638,6 +638,15 @@ add_test(NAME "docs: the drawn figures are what tools/docs_figures draws"
 set_tests_properties("docs: the drawn figures are what tools/docs_figures draws"
     PROPERTIES LABELS cli)
 
+# The course site: scripts/build-site.sh (mkdocs --strict, Debian's packages, which
+# scripts/install-deps.sh installs) builds it without a warning, with every chapter's page, the
+# formulas in arithmatex's markup and KaTeX copied into the site.
+add_test(NAME "docs: the course site builds with mkdocs --strict"
+    COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/build-site.sh
+        -DCHAPTERS=${PROJECT_SOURCE_DIR}/chapters -DWORK=${CMAKE_CURRENT_BINARY_DIR}/site
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/site_test.cmake)
+set_tests_properties("docs: the course site builds with mkdocs --strict" PROPERTIES LABELS cli)
+
 # The costs page (scripts/benchmark.sh makes it; these never measure): it has numbers for
 # every chapter there is and embeds its plots; and the script that writes it reads what
 # --benchmark prints and takes the medians and marks the misses as worked out by hand.

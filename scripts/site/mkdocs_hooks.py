@@ -6,6 +6,8 @@ and the site's own copy of KaTeX.
   other page, so a new chapter's page is in the menu without editing mkdocs.yml.
 - A link from a page to a file outside docs/ (../chapters/05_wave_normals/main.cpp,
   ../README.md) has no page on the site: it becomes the file's repository path as code.
+- A list nested under an item the way GitHub reads it (indented to the item's text: 2 spaces
+  under "- ", 3 under "1. ") is indented by 4 spaces a level, as Python-Markdown needs.
 - KaTeX (Debian's libjs-katex, under /usr/share/javascript/katex, or KATEX_DIR) and the small
   script that calls it are copied into the site, under assets/katex/: nothing is loaded from
   another host.
@@ -31,6 +33,31 @@ _CHAPTER = re.compile(r"^(\d\d)_\w+\.md$")
 # [text](target) or [text](target "title"), not an image: ![alt](...) keeps its target.
 _LINK = re.compile(r"(?<!!)\[((?:[^\[\]]|\[[^\]]*\])*)\]\(\s*<?([^)\s>]+)>?(\s+\"[^\"]*\")?\s*\)")
 _FENCE = re.compile(r"^(\s*)(```|~~~)")
+_ITEM = re.compile(r"^( *)([-*+]|\d+[.)])( +)\S")
+
+
+def _nest_lists(lines):
+    """Re-indents nested lists and their text to 4 spaces a level (lines outside code)."""
+    out, stack, blank = [], [], False  # stack: each open item's text column in the page
+    for line in lines:
+        if not line.strip():
+            out.append(line)
+            blank = True
+            continue
+        n = len(line) - len(line.lstrip(" "))
+        item = _ITEM.match(line)
+        if item or blank:
+            while stack and n < stack[-1]:
+                stack.pop()
+        if item:
+            out.append(" " * (4 * len(stack)) + line[n:])
+            stack.append(n + len(item.group(2)) + len(item.group(3)))
+        elif stack and n >= stack[-1]:
+            out.append(" " * (4 * len(stack) + n - stack[-1]) + line[n:])
+        else:
+            out.append(line)  # after the list, or a lazy continuation line of its last item
+        blank = False
+    return out
 
 
 def _title(path, fallback):
@@ -87,17 +114,20 @@ def on_page_markdown(markdown, page, config, **kwargs):
             return "`%s`" % repo_path
         return "%s (`%s`)" % (text, repo_path)
 
-    out, fenced = [], None
+    out, text, fenced = [], [], None
     for line in markdown.split("\n"):
         fence = _FENCE.match(line)
-        if fence:
-            if fenced is None:
+        if fence or fenced:
+            if fence and fenced is None:
                 fenced = fence.group(2)
-            elif fence.group(2) == fenced:
+            elif fence and fence.group(2) == fenced:
                 fenced = None
+            out += _nest_lists(text)
+            text = []
             out.append(line)
             continue
-        out.append(line if fenced else _LINK.sub(rewrite, line))
+        text.append(_LINK.sub(rewrite, line))
+    out += _nest_lists(text)
     return "\n".join(out)
 
 

@@ -520,6 +520,46 @@ def machine_section(results, summary):
             "while it was measured: the milliseconds suffer, the ratios much less.", ""]
 
 
+def design_section():
+    """What the figures above depend on that is not in the lessons: how the noise generator is
+    made fast, and what of this machine shows in the figures. Prose only: the numbers are in the
+    measured sections."""
+    return [
+        "## The noise generator's fast path",
+        "",
+        "Chapter 03's lesson, `chapters/03_noise/noise.cpp`, computes the four stages as "
+        "`docs/03_noise.md` defines them, and is too slow to run at every start-up (with the "
+        "random stage stored as a 64 MiB float volume). The chapters make the volume with a fast "
+        "path in separate files, which `tests/unit/test_fast_noise.cpp` proves equal to the "
+        "lesson and to the literal reference within 10⁻⁶:",
+        "",
+        "- `fast_noise.cpp` keeps the random stage as the generator's state at the start of each "
+        "z slice (640 KiB for 256³) and draws a lattice plane again where it is read. The "
+        "turbulence of one slice shares its work between texels: per level, one blend along z "
+        "and one along y, then all levels along x in one coarse-to-fine pass.",
+        "- `noise_threads.cpp` makes the volume in slabs of 4 slices. Worker threads fill a ring "
+        "of threads + 1 slabs; the calling thread uploads them in order and makes one itself "
+        "while it waits. The GPU texture is the only whole copy of the volume.",
+        "- `half_float.cpp` converts to halves in a loop the compiler vectorises.",
+        "",
+        "## What of this machine shows in the figures",
+        "",
+        "- The driver is Mesa's llvmpipe: the GPU is the CPU, so every pass competes with the "
+        "program's own threads and with anything else on the machine. Overdraw (a pixel shaded "
+        "several times) costs in proportion; texture lookups cost more than on a GPU, so a "
+        "shadow-map lookup or an anti-aliasing pass weighs more in U than it would there.",
+        "- The machine is a virtual machine where first touching memory is expensive (tens of "
+        "microseconds per 4 KiB page). A fresh float volume of 256³ costs more to allocate than "
+        "to compute, which is why the fast path draws the lattice again rather than keeping a "
+        "copy, and why `glTexImage3D` (which zero-fills the texture on the calling thread) is a "
+        "large part of chapter 03's start-up.",
+        "- With other work on the two cores, the noise generator's two threads share them while "
+        "the single-threaded reference hardly suffers: its speed-up then falls. The start-up "
+        "ratios move by a tenth between rounds on a loaded machine.",
+        "",
+    ]
+
+
 def page(results, summary, repo):
     units = [u for entry in summary.values() for u in entry["unit_ms_runs"]]
     lines = [
@@ -553,6 +593,7 @@ def page(results, summary, repo):
     lines.append("")
     lines += startup_section(results, repo)
     lines += bench_section(results)
+    lines += design_section()
     lines += [
         "## Making this page again",
         "",

@@ -128,10 +128,10 @@ images="
 08  08_top_photons_noshadows.png 640x360 --view top --set caustics.model=photons --set caustics.shadows=off
 # Before and after: a scene after the course paper (its waves, steep normals, noise on the
 # water, the bands, no sun shadows, no anti-aliasing) and the finished chapter (defaults).
-08  08_before_above.png     640x360  --view above --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
-08  08_before_top.png       640x360  --view top --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
-08  08_before_below.png     640x360  --view below --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
-08  08_before_up.png        640x360  --view up --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off
+08  08_before_above.png     640x360  --view above --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off --set underwater.absorption=2 --set underwater.fogColor=0.06,0.3,0.36
+08  08_before_top.png       640x360  --view top --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off --set underwater.absorption=2 --set underwater.fogColor=0.06,0.3,0.36
+08  08_before_below.png     640x360  --view below --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off --set underwater.absorption=2 --set underwater.fogColor=0.06,0.3,0.36
+08  08_before_up.png        640x360  --view up --set normals.strength=4 --set noise.onWater=0.8 --set waves.preset=paper --set caustics.model=bands --set shadows.sun=off --set antialias=off --set underwater.absorption=2 --set underwater.fogColor=0.06,0.3,0.36
 08  08_after_above.png      640x360  --view above
 08  08_after_top.png        640x360  --view top
 08  08_after_below.png      640x360  --view below

@@ -1,12 +1,22 @@
 #!/usr/bin/env bash
 # Builds everything and runs every test: unit tests, GLSL parity and golden images on the
 # real OpenGL driver, and the command-line tests. Without a display, under xvfb-run.
-# Extra arguments go to ctest (e.g. -L unit, -R golden).
+# Then the same tests again in the sanitizer build (the `asan` preset: AddressSanitizer and
+# UBSan, in build-asan/), so that a memory error or undefined behaviour fails the run too.
+# Extra arguments go to both ctest runs (e.g. -L unit, -R golden).
+# Environment: SANITIZERS=0 runs the release build's tests only.
 set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 prepare
 cmake --build "$build" -j 2
-cd "$build"
-with_display ctest --output-on-failure -j 2 "$@"
+(cd "$build" && with_display ctest --output-on-failure -j 2 "$@")
+
+if [ "${SANITIZERS:-1}" != 0 ]; then
+    echo "== the same tests under AddressSanitizer and UBSan (preset asan, build-asan/)"
+    cd "$repo"
+    cmake --preset asan >/dev/null
+    cmake --build --preset asan
+    with_display ctest --preset asan "$@"
+fi

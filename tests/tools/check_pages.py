@@ -12,11 +12,21 @@ For every chapter folder chapters/NN_name/ (found by glob), its page docs/NN_nam
   - in its exercises, name only parameters that the chapter has (backquoted words of the form
     `name.param`, also inside `--set name.param=value`, against BIN/chNN_name --list-params) and
     files that exist (backquoted paths under a top-level folder of the repository, build/bin/
-    programs in BIN, and bare file names such as `water.frag` somewhere in the repository).
+    programs in BIN, and bare file names such as `water.frag` somewhere in the repository);
+  - run to at most MAX_PAGE_WORDS words (the median of the pages at most MEDIAN_PAGE_WORDS),
+    counted as `wc -w` does;
+  - link to the glossary (docs/glossary.md).
+Every page in docs/ and the README must:
+  - name nothing outside the repository: no "SPEC", no issue numbers;
+  - use "seed" only for the noise's random seed (noise.seed, "random seed", "seed 42"): the
+    course's sources are "the course paper" and "the textbook" (docs/README.md defines both);
+  - link only to files that exist (relative links and images) and to headings there are
+    (#anchors, as GitHub makes them from the headings).
 Prints every fault and exits 1 if there is one.
 """
 import os
 import re
+import statistics
 import subprocess
 import sys
 
@@ -27,6 +37,82 @@ FILE_EXTENSIONS = (".cpp", ".hpp", ".h", ".glsl", ".vert", ".frag", ".md", ".sh"
 PARAMETER = re.compile(r"^[a-z][A-Za-z0-9]*\.[a-z][A-Za-z0-9]*$")
 PATH = re.compile(r"^[A-Za-z0-9_.-]+(/[A-Za-z0-9_.*-]+)+/?$")
 BARE_FILE = re.compile(r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*\.[a-z]+$")
+
+MAX_PAGE_WORDS = 6000
+MEDIAN_PAGE_WORDS = 4500
+OUTSIDE = re.compile(r"\bSPEC\b|\bissues? #?\d+|#\d+\b(?![\w-])(?<!&#\d)")
+SEED = re.compile(r"\bseeds?\b", re.I)
+# "seed" where it is the noise's random seed.
+SEED_ALLOWED = re.compile(r"noise\.seed|random seeds?|seeds? (=|of )?\d+|seed=\d+|--seed|"
+                          r"seeds? of the (noise|generator|random)|the noise's seed|"
+                          r"the seed's|a seed,|with its seed|`seed`", re.I)
+LINK = re.compile(r"!?\[(?:[^\]\[]|\[[^\]]*\])*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
+FENCE = re.compile(r"^(```|~~~)")
+
+
+def github_anchor(heading):
+    """The #anchor GitHub gives a heading: lower case, punctuation dropped, spaces to '-'."""
+    text = re.sub(r"`|\*\*|__", "", heading.strip().lower())
+    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)  # a link in a heading: its text
+    text = re.sub(r"[^\w\- ]", "", text)
+    return text.replace(" ", "-")
+
+
+def anchors_of(text):
+    seen, anchors = {}, set()
+    in_code = False
+    for line in text.splitlines():
+        if FENCE.match(line):
+            in_code = not in_code
+            continue
+        match = None if in_code else re.match(r"^#{1,6}\s+(.*?)\s*#*\s*$", line)
+        if match:
+            base = github_anchor(match.group(1))
+            count = seen.get(base, 0)
+            seen[base] = count + 1
+            anchors.add(base if count == 0 else f"{base}-{count}")
+    return anchors
+
+
+def prose_lines(text):
+    """(line number, line) outside fenced code blocks."""
+    in_code = False
+    for number, line in enumerate(text.splitlines(), start=1):
+        if FENCE.match(line):
+            in_code = not in_code
+            continue
+        if not in_code:
+            yield number, line
+
+
+def check_words_and_links(repo, page_path, text):
+    """Faults in one Markdown file: words naming what is outside, "seed", broken links."""
+    faults = []
+    page = os.path.relpath(page_path, repo)
+    folder = os.path.dirname(page_path)
+    for number, line in prose_lines(text):
+        match = OUTSIDE.search(line)
+        if match:
+            faults.append(f"{page}:{number}: names '{match.group(0)}', which a reader of the "
+                          "repository does not have")
+        for seed in SEED.finditer(line):
+            window = line[max(0, seed.start() - 24):seed.end() + 24]
+            if not SEED_ALLOWED.search(window):
+                faults.append(f"{page}:{number}: 'seed' that is not the noise's random seed "
+                              "(the sources are 'the course paper' and 'the textbook')")
+        for target in LINK.findall(line):
+            if re.match(r"^[a-z]+:", target):
+                continue  # http:, https:, mailto:
+            path, _, anchor = target.partition("#")
+            resolved = os.path.normpath(os.path.join(folder, path)) if path else page_path
+            if path and not os.path.exists(resolved):
+                faults.append(f"{page}:{number}: links to {target}, which does not exist")
+                continue
+            if anchor and resolved.endswith(".md"):
+                with open(resolved, encoding="utf-8") as f:
+                    if anchor not in anchors_of(f.read()):
+                        faults.append(f"{page}:{number}: links to {target}: no such heading")
+    return faults
 
 
 def chapter_parameters(exe):
@@ -90,6 +176,12 @@ def main():
     folders = sorted(d for d in os.listdir(os.path.join(repo, "chapters"))
                      if re.match(r"^\d\d_", d) and os.path.isdir(os.path.join(repo, "chapters", d)))
     files = repository_files(repo)
+    markdown = sorted(os.path.join(repo, "docs", name) for name in os.listdir(os.path.join(repo, "docs"))
+                      if name.endswith(".md")) + [os.path.join(repo, "README.md")]
+    for path in markdown:
+        with open(path, encoding="utf-8") as f:
+            faults += check_words_and_links(repo, path, f.read())
+    word_counts = {}
     previous = None
     for folder in folders:
         page = os.path.join("docs", folder + ".md")
@@ -100,6 +192,13 @@ def main():
             continue
         with open(path, encoding="utf-8") as f:
             text = f.read()
+
+        words = len(text.split())
+        word_counts[page] = words
+        if words > MAX_PAGE_WORDS:
+            faults.append(f"{page}: {words} words, more than {MAX_PAGE_WORDS}")
+        if "(glossary.md" not in text:
+            faults.append(f"{page}: does not link to the glossary (glossary.md)")
 
         if previous is not None:
             opening = text.split("\n## ", 1)[0]
@@ -130,6 +229,13 @@ def main():
             print(f"{page}: {len(exercises)} exercises, parameters checked against "
                   f"{os.path.basename(exe)} --list-params")
         previous = folder
+
+    if word_counts:
+        median = statistics.median(word_counts.values())
+        print("words: " + ", ".join(f"{os.path.basename(p)[:2]} {n}" for p, n in word_counts.items())
+              + f"; median {median:g}")
+        if median > MEDIAN_PAGE_WORDS:
+            faults.append(f"the chapter pages' median is {median:g} words, more than {MEDIAN_PAGE_WORDS}")
 
     for fault in faults:
         print(fault, file=sys.stderr)

@@ -451,14 +451,14 @@ def startup_section(results, repo):
         "the OpenGL context, which chapter 01 pays too, are the largest part; beyond them, the "
         "first touch of the driver's new textures and framebuffers (page faults: a 256³ volume "
         "of halves is 32 MiB), compiling the shaders, and the noise and wave volumes. What "
-        "keeps chapters 03–08 within 1.5× chapter 01's time:")
+        "keeps the start-up of chapters 03–08 down:")
     out.append("")
     out.append(
         "- the tiles' mip chains are made on the CPU (`halveImage`): `glGenerateMipmap` first "
         "compiles a shader on llvmpipe, which its shader cache does not keep;")
     out.append(
         "- the sky's six faces are made on other threads while the window opens "
-        "(`WaterWorld::declare`);")
+        "(`PoolWater::declare`);")
     out.append(
         "- the scene's shader variants are compiled when first drawn, not also beforehand with "
         "the defines a chapter replaces in its first frame.")
@@ -553,6 +553,16 @@ def design_section():
         "to compute, which is why the fast path draws the lattice again rather than keeping a "
         "copy, and why `glTexImage3D` (which zero-fills the texture on the calling thread) is a "
         "large part of chapter 03's start-up.",
+        "- llvmpipe shades pixels in lockstep and runs both sides of a branch that differs "
+        "between pixels, and often of one that does not. So a choice made once for a whole pass "
+        "is compiled in as a define rather than tested per pixel: chapter 08's sun shadows, for "
+        "instance, compile their under-water case only into the passes that can draw a point "
+        "under the water (`shaders/08_caustics/sun_shadows.glsl`), which took 1.5 U off the "
+        "complete scene's main pass from above.",
+        "- The edge smoothing (`antialias`, page 01) and the sRGB encoding of every pass cost "
+        "more in U here than on a GPU: together about 2.5 U of every chapter's frame at "
+        "1280×720, which is why chapters 02 and 03 miss their budgets on this driver (chapter 08 "
+        "misses by more: its shadows, photons and passes are also over).",
         "- With other work on the two cores, the noise generator's two threads share them while "
         "the single-threaded reference hardly suffers: its speed-up then falls. The start-up "
         "ratios move by a tenth between rounds on a loaded machine.",

@@ -241,10 +241,11 @@ set_tests_properties(
 
 # Chapter 08 draws chapter 07's animation, light and floating with
 # chapters/07_animated_water/animated_water.cpp and shaders/common/light/: without caustics it is chapter 07.
-# Its own pictures: both models, the comparison, and the dive at the crossing.
+# Its own pictures: both models (the photons are the default), the comparison, and the dive at
+# the crossing.
 foreach(view above below)
     water_golden_test(08_caustics ${view})
-    water_golden_test(08_caustics ${view} VARIANT photons SET caustics.model=photons)
+    water_golden_test(08_caustics ${view} VARIANT bands SET caustics.model=bands)
     water_golden_test(08_caustics ${view} AS 07_animated_water
         SET caustics.model=bands caustics.intensity=0 shadows.sun=off
         passes.reflectionScale=0.5 passes.refractionScale=0.5)

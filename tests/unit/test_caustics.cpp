@@ -224,7 +224,16 @@ GridResult causticsOnGrid(const Waves& waves, glm::vec3 toSun, int n) {
 
 }  // namespace
 
-TEST_CASE("refracted-light caustics conserve the light on a CPU grid", "[caustics]") {
+// The area ratio on a CPU grid. Each cell's light is (|S| / |L|) |L| = |S| by construction, so
+// the totals below cannot fail on conservation itself: they guard the bookkeeping (areas and
+// signs). What the GL test "caustics: the light that enters all lands, evenly for a flat surface,
+// gathered by waves" (tests/gl/test_caustics_energy.cpp) proves on the driver, this shows by
+// hand: flat water lights the floor evenly, the landed cells tile it without gaps, and higher
+// waves focus more.
+TEST_CASE(
+    "refracted-light caustics on a CPU grid: even under flat water, cells that tile, "
+    "waves that focus",
+    "[caustics]") {
     const float elevation = glm::radians(60.0f);
     const float azimuth = glm::radians(30.0f);
     const glm::vec3 toSun(std::cos(elevation) * std::cos(azimuth), std::sin(elevation),
@@ -242,7 +251,7 @@ TEST_CASE("refracted-light caustics conserve the light on a CPU grid", "[caustic
         const GridResult waves = causticsOnGrid(Waves{1.0f}, toSun, 64);
         INFO("brightness from " << waves.minBrightness << " to " << waves.maxBrightness << ", "
                                 << waves.folded << " folded cells");
-        // Each cell carries its own flux: the floor receives what entered, to rounding.
+        // Each cell carries its own flux (true by construction: a check of the bookkeeping).
         CHECK(waves.floorFlux == Approx(waves.incidentFlux).epsilon(1e-5));
         // The landed cells tile the floor without gaps or overlaps (the signed areas add up to
         // the region inside the landed boundary).
@@ -265,7 +274,9 @@ TEST_CASE("refracted-light caustics conserve the light on a CPU grid", "[caustic
 // leaves the surface (1 - 1/n) h'(x) off the vertical, so at depth D it lands at
 // x + D (1 - 1/n) h'(x), and a strip dx lands on (1 + D (1 - 1/n) h''(x)) dx. Under a crest,
 // h'' = -A k^2: the light gathers by 1 / (1 - D / Df), focused at Df = 1 / ((1 - 1/n) A k^2).
-// A 5 cm ripple of 1 m focuses at 2.03 m, the pool's depth: why pool floors show sharp lines.
+// A 5 cm ripple of 1 m focuses at 2.03 m under an overhead sun. This pool's sun is 56.5 degrees
+// from the vertical: the same ripple then focuses nearer, at 0.66-1.08 m by its direction
+// (docs/08_caustics.md).
 TEST_CASE("a ripple focuses the sun at the depth a thin lens predicts", "[caustics]") {
     const float amplitude = 0.05f;
     const float k = 2.0f * 3.14159265f;  // a wavelength of 1 m

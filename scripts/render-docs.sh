@@ -85,16 +85,9 @@ images="
 06  06_above.png            640x360  --view above
 06  06_above_all.png        640x360  --view above --set fresnel.plot=off
 06  06_above_nodistortion.png 640x360 --view above --set fresnel.plot=off --set distortion.strength=0
-06  06_above_constant.png   640x360  --view above --set fresnel.plot=off --set fresnel.model=constant
 06  06_above_nofog.png      640x360  --view above --set fresnel.plot=off --set fog.model=off --set underwater.model=off
 06  06_below_all.png        640x360  --view below --set fresnel.plot=off
-06  06_below_nodistortion.png 640x360 --view below --set fresnel.plot=off --set distortion.strength=0
-06  06_below_constant.png   640x360  --view below --set fresnel.plot=off --set fresnel.model=constant
 06  06_below_nofog.png      640x360  --view below --set fresnel.plot=off --set fog.model=off --set underwater.model=off
-06  06_up_all.png           640x360  --view up --set fresnel.plot=off
-06  06_up_nodistortion.png  640x360  --view up --set fresnel.plot=off --set distortion.strength=0
-06  06_up_constant.png      640x360  --view up --set fresnel.plot=off --set fresnel.model=constant
-06  06_up_nofog.png         640x360  --view up --set fresnel.plot=off --set fog.model=off --set underwater.model=off
 06  06_textbook_below.png   640x360  --view below --set fresnel.plot=off --set distortion.model=textbook
 06  06_weight_flat.png      640x360  --set fresnel.plot=off --set fresnel.view=weight --set waves.height=0
 06  06_weight.png           640x360  --set fresnel.plot=off --set fresnel.view=weight
@@ -111,18 +104,12 @@ images="
 07  07_below.png            640x360  --view below
 07  07_surface.png          640x360  --view surface
 07  07_below_sun_straight.png 640x360 --view below --set sunlight.refracted=off
-07  07_below_strength1.png  640x360  --view below --set normals.strength=1
 07  07_waterline.png        640x360  --view surface --set float.model=follow --set fresnel.view=weight
 08  thumb_08.png            320x180
 08  08_above.png            1280x720 --view above
 08  08_below.png            1280x720 --view below
-08  08_above_bands.png      640x360  --view above --set caustics.model=bands
-08  08_above_photons.png    640x360  --view above --set caustics.model=photons
-08  08_below_bands.png      640x360  --view below --set caustics.model=bands
-08  08_below_photons.png    640x360  --view below --set caustics.model=photons
 08  08_compare_above.png    640x360  --view above --set caustics.compare=on
 08  08_compare_below.png    640x360  --view below --set caustics.compare=on
-08  08_top_bands.png        640x360  --view top --set caustics.model=bands
 08  08_top_photons.png      640x360  --view top --set caustics.model=photons
 08  08_top_photons_flat.png 640x360  --view top --set caustics.model=photons --set waves.height=0
 08  08_top_photons_noshadows.png 640x360 --view top --set caustics.model=photons --set caustics.shadows=off
@@ -160,7 +147,6 @@ crops="
 08  08_bands_sharpness16.png 1280x720 500,420,640,300 --view below --set caustics.model=bands --set caustics.sharpness=16
 08  08_bands_frequency2.png 1280x720 500,420,640,300  --view below --set caustics.model=bands --set caustics.frequency=2
 08  08_bands_frequency32.png 1280x720 500,420,640,300 --view below --set caustics.model=bands --set caustics.frequency=32
-08  08_photons_floor.png    1280x720 500,420,640,300  --view below --set caustics.model=photons
 08  08_photons_grid96.png   1280x720 350,80,580,584   --view top --set caustics.model=photons
 08  08_photons_grid32.png   1280x720 350,80,580,584   --view top --set caustics.model=photons --set caustics.grid=32
 08  08_photons_resolution64.png 1280x720 350,80,580,584 --view top --set caustics.model=photons --set caustics.resolution=64

@@ -22,6 +22,7 @@ Every page in docs/ and the README must:
     course's sources are "the course paper" and "the textbook" (docs/README.md defines both);
   - link only to files that exist (relative links and images) and to headings there are
     (#anchors, as GitHub makes them from the headings).
+Every picture in docs/images must be shown by one of them.
 Prints every fault and exits 1 if there is one.
 """
 import os
@@ -178,9 +179,19 @@ def main():
     files = repository_files(repo)
     markdown = sorted(os.path.join(repo, "docs", name) for name in os.listdir(os.path.join(repo, "docs"))
                       if name.endswith(".md")) + [os.path.join(repo, "README.md")]
+    texts = {}
     for path in markdown:
         with open(path, encoding="utf-8") as f:
-            faults += check_words_and_links(repo, path, f.read())
+            texts[path] = f.read()
+        faults += check_words_and_links(repo, path, texts[path])
+    # Every picture in docs/images is shown by a page: one that none shows is a leftover that
+    # scripts/render-docs.sh keeps making and nobody looks at.
+    images = os.path.join(repo, "docs", "images")
+    everything = "\n".join(texts.values())
+    for name in sorted(os.listdir(images)) if os.path.isdir(images) else []:
+        if name not in everything:
+            faults.append(f"docs/images/{name}: no page shows it (drop it from "
+                          "scripts/render-docs.sh, or show it)")
     word_counts = {}
     previous = None
     for folder in folders:

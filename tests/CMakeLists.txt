@@ -815,9 +815,10 @@ water_cli_test(NAME "06 the horizon fades into the fog" CHAPTER 06_fresnel_fog G
     ARGS --headless --size 320x180 --time 2 --set fresnel.plot=off
     CHECK "shot color 0,30,40,4 199,189,224 12")
 
-# Chapter 07: the volume loops in time (every phi a whole number): one period of the course paper's
-# waves (2 pi s) later, the same picture, objects included when they follow the surface. (It
-# measures 0; a loop one slice short per period, D/(D - 1) too fast, measures 0.39.)
+# Chapter 07: the volume loops in time (every phi a whole number, in the default pool waves as in
+# the course paper's): one period (2 pi s) later, the same picture, objects included when they
+# follow the surface. (It measures 0; a loop one slice short per period, D/(D - 1) too fast,
+# measures 0.39.)
 water_cli_test(NAME "07 a period later, the same water" CHAPTER 07_animated_water GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --set float.model=follow
     OTHER_ARGS --headless --size 320x180 --time 8.2831853 --set float.model=follow

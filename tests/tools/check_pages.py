@@ -17,7 +17,8 @@ For every chapter folder chapters/NN_name/ (found by glob), its page docs/NN_nam
     counted as `wc -w` does;
   - link to the glossary (docs/glossary.md).
 Every page in docs/ and the README must:
-  - name nothing outside the repository: no "SPEC", no issue numbers;
+  - name nothing outside the repository: no specification a student has not got, no issue
+    numbers;
   - use "seed" only for the noise's random seed (noise.seed, "random seed", "seed 42"): the
     course's sources are "the course paper" and "the textbook" (docs/README.md defines both);
   - link only to files that exist (relative links and images) and to headings there are

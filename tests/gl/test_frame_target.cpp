@@ -3,8 +3,8 @@
 // draws flat colours and one slanted triangle, through the real run loop.
 #include "common/app/app.hpp"
 #include "common/core/image.hpp"
+#include "tests/gl/run_loop_shaders.hpp"
 
-#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -67,24 +67,15 @@ void writeFile(const fs::path& path, const std::string& text) {
     std::ofstream(path) << text;
 }
 
-// A folder of this process's own: ctest runs the test cases side by side, each in its process.
 fs::path scratch() {
-    const fs::path folder =
-        fs::temp_directory_path() / ("water_frame_target_" + std::to_string(::getpid()));
-    fs::create_directories(folder);
-    return folder;
+    return water::testing::processScratch();
 }
 
 // The run loop's shaders, and the test chapter's own.
 std::string shaderRoot() {
     const fs::path root = scratch() / "shaders";
     fs::create_directories(root / "98_frame_target");
-    fs::create_directories(root / "common");
-    for (const char* file :
-         {"fullscreen.vert", "calibration.frag", "edge_smoothing.frag", "color_space.glsl"}) {
-        fs::copy_file(fs::path(WATER_SHADER_DIR) / "common" / file, root / "common" / file,
-                      fs::copy_options::overwrite_existing);
-    }
+    water::testing::copyRunLoopShaders(root);
     writeFile(root / "98_frame_target" / "flat.frag",
               "#version 330 core\nuniform struct { vec3 color; } test;\nout vec4 fragColor;\n"
               "void main() { fragColor = vec4(test.color, 1.0); }\n");

@@ -3,6 +3,7 @@
 // benchmark leaves its warm-up frame out. A chapter made for the test records what it is given.
 #include "common/app/app.hpp"
 #include "common/app/session.hpp"
+#include "tests/gl/run_loop_shaders.hpp"
 
 #include <GLFW/glfw3.h>
 #include <catch2/catch.hpp>
@@ -76,14 +77,9 @@ class RecordingChapter : public water::Chapter {
 // A shader root with the (empty) folder the test chapter's id asks for, and the run loop's own
 // shaders (the benchmark's calibration pass, the anti-aliasing).
 std::string shaderRoot() {
-    const fs::path root = fs::temp_directory_path() / "water_run_loop_shaders";
+    const fs::path root = water::testing::processScratch() / "shaders";
     fs::create_directories(root / "99_run_loop");
-    fs::create_directories(root / "common");
-    for (const char* file :
-         {"fullscreen.vert", "calibration.frag", "edge_smoothing.frag", "color_space.glsl"}) {
-        fs::copy_file(fs::path(WATER_SHADER_DIR) / "common" / file, root / "common" / file,
-                      fs::copy_options::overwrite_existing);
-    }
+    water::testing::copyRunLoopShaders(root);
     return root.string();
 }
 

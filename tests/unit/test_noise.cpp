@@ -12,36 +12,15 @@
 
 #include "chapters/03_noise/noise.hpp"
 #include "tests/noise_reference.hpp"
+#include "tests/noise_volume_helpers.hpp"
 
 using water::NoiseSize;
 using water::NoiseVolume;
+using water::testing::filledVolume;
+using water::testing::maxAbsDifference;
+using water::testing::unitFromRaw;
 
 namespace {
-
-NoiseVolume filledVolume(int w, int h, int d, float value) {
-    NoiseVolume v;
-    v.width = w;
-    v.height = h;
-    v.depth = d;
-    v.values.assign(
-        static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d),
-        value);
-    return v;
-}
-
-// (bits >> 8) / 2^24 for one raw 32-bit mt19937 output.
-float unitFromRaw(std::uint32_t raw) {
-    return static_cast<float>(raw >> 8) / 16777216.0f;
-}
-
-float maxAbsDifference(const NoiseVolume& a, const NoiseVolume& b) {
-    REQUIRE(a.values.size() == b.values.size());
-    float worst = 0.0f;
-    for (std::size_t i = 0; i < a.values.size(); ++i) {
-        worst = std::max(worst, std::abs(a.values[i] - b.values[i]));
-    }
-    return worst;
-}
 
 // Coordinate `c` on `axis` (0 = x, 1 = y, 2 = z) of the texel (u, v) in the other two.
 float sampleOnAxis(const NoiseVolume& v, int axis, int c, int u, int w) {

@@ -953,6 +953,14 @@ water_cli_test(NAME "08 the comparison's halves" CHAPTER 08_caustics GL EXIT 0
 water_cli_test(NAME "08 from the top, no stripes over the pool" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 960x540 --time 2 --view top
     CHECK "shot stripes 280,80,400,400 12")
+# The tiles read through the waves: the floor's horizontal grout lines, averaged along each
+# row, still peak at the pitch they have under flat water (measured 61.6 times the power around
+# it; 29.3 before the passes read the tiles at the window's detail).
+water_cli_test(NAME "08 from the top, the tile grid shows through the waves" CHAPTER 08_caustics
+    GL EXIT 0
+    ARGS --headless --size 960x540 --time 2 --view top
+    OTHER_ARGS --headless --size 960x540 --time 2 --view top --set waves.height=0
+    CHECK "shot grid 300,200,380,280 other rows 20")
 water_cli_test(NAME "08 below, a sunlit pool" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 960x540 --time 2 --view below
     CHECK "shot luminance 0,0,960,540 80")

@@ -230,6 +230,22 @@ const Program& PoolWater::skyProgram() const {
     return shaders_->load("02_reflection_refraction/sky.vert", skyFragment(), defines);
 }
 
+float PoolWater::tileDetail(Pass pass) const {
+    // A pass drawn at a fraction s of the window's size is seen enlarged 1/s times; a texture
+    // read for its own pixels would take a mip level log2(1/s) coarser than the window's
+    // pixels need. The bias log2(s) (negative) gives back the window's level: the grout between
+    // the tiles stays a line instead of fading into the tiles.
+    switch (pass) {
+        case Pass::Reflection:
+            return std::log2(reflectionScale_);
+        case Pass::Refraction:
+            return std::log2(refractionScale_);
+        case Pass::Camera:
+            break;
+    }
+    return 0.0f;
+}
+
 void PoolWater::drawSolids(const WorldView& world, Pass pass, bool below) {
     // What the pass looks at: the refraction the side beyond the surface, the reflection and
     // the camera's own view the camera's side.
@@ -246,6 +262,7 @@ void PoolWater::drawSolids(const WorldView& world, Pass pass, bool below) {
         program->set("pass", static_cast<int>(pass));
         program->set("cameraBelow", below);
         if (program != &sky) {
+            program->set("tileDetail", tileDetail(pass));
             setPassUniforms(*program);
         }
     }

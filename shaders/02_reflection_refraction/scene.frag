@@ -56,7 +56,11 @@ vec3 alongView(vec3 color, vec3 worldPosition) {
 void main() {
     vec3 n = shadingNormal(normalize(worldNormal), worldPosition);
     vec3 toViewer = normalize(cameraPosition - worldPosition);
-    vec3 albedo = textured ? texture(tiles, textureCoordinate(uv, worldPosition)).rgb : vec3(1.0);
+    // A pass drawn smaller than the window is seen enlarged: its tiles are read at the detail of
+    // the window's pixels (tileDetail), not blurred once by a coarser mip level and again by
+    // the enlarging.
+    vec3 albedo = textured ? texture(tiles, textureCoordinate(uv, worldPosition), tileDetail).rgb
+                           : vec3(1.0);
     vec3 toSun;
     vec3 sunLight = sunLightAt(worldPosition, n, toSun);
     vec3 color = ambientTerm(sun.ambient, material.ambient * albedo)

@@ -22,6 +22,7 @@ struct MaterialParams {
 uniform MaterialParams material;
 uniform bool textured;
 uniform sampler2D tiles;
+uniform float tileDetail;  // the tiles' mip bias: log2 of the pass's scale (PoolWater::drawSolids)
 uniform vec3 cameraPosition;  // the eye of this pass (mirrored in the reflection)
 uniform int pass;
 uniform bool cameraBelow;

@@ -19,10 +19,12 @@
 //   stripes REGION MAX                   the standard deviation of the region's column means of
 //                                        luminance is at most MAX levels (broad bright stripes
 //                                        make it large)
-//   grid REGION CYCLES MINRATIO          along the region's rows, the luminance's power at CYCLES
-//                                        cycles across the region (a tile grid's frequency) is
-//                                        at least MINRATIO times the median power of the
-//                                        frequencies around it (CYCLES +- 2 to +- 8)
+//   grid REGION FLAT.png AXIS MINRATIO  a tile grid shows: the region's luminance averaged
+//                                        along AXIS (rows: one mean per row, where horizontal
+//                                        lines add up; columns) has, at the frequency where
+//                                        FLAT's is strongest (the grid under flat water), a
+//                                        peak at least MINRATIO times the median power of the
+//                                        frequencies 1.5 to 6 cycles either side
 //   newred REGION OTHER.png MAX          at most MAX pixels of the region are red-dominant (red
 //                                        above green and blue by 8 levels) where OTHER's are not
 // REGION is X,Y,W,H in pixels from the top-left corner, or "all". Prints what it measured;
@@ -232,48 +234,92 @@ bool stripes(const water::Image& image, const Args& a) {
     return deviation <= most;
 }
 
-// The power of the rows' luminance at k cycles across the region, averaged over the rows.
-double rowPower(const water::Image& image, const water::ImageRegion& r, int k) {
-    const double pi = 3.14159265358979323846;
-    double power = 0.0;
-    for (int y = r.y; y < r.y + r.height; ++y) {
-        double re = 0.0;
-        double im = 0.0;
-        double mean = 0.0;
-        for (int x = 0; x < r.width; ++x) {
-            mean += luminanceAt(image, r.x + x, y) / r.width;
-        }
-        for (int x = 0; x < r.width; ++x) {
-            const double v = luminanceAt(image, r.x + x, y) - mean;
-            const double angle = 2.0 * pi * k * x / r.width;
-            re += v * std::cos(angle);
-            im -= v * std::sin(angle);
-        }
-        power += (re * re + im * im) / r.height;
+// The region's luminance averaged along one axis: one mean per row ("rows": the profile
+// down the region, where horizontal lines show) or per column ("columns"). Averaging first
+// adds up what repeats at the same place in every row and averages out what does not.
+std::vector<double> profile(const water::Image& image, const water::ImageRegion& r,
+                            const std::string& axis) {
+    const bool rows = axis == "rows";
+    if (!rows && axis != "columns") {
+        throw UsageError("'grid' needs the axis rows or columns, not '" + axis + "'");
     }
-    return power;
+    std::vector<double> means(static_cast<std::size_t>(rows ? r.height : r.width), 0.0);
+    const double count = rows ? r.width : r.height;
+    forEach(r, [&](int x, int y) {
+        means[static_cast<std::size_t>(rows ? y - r.y : x - r.x)] +=
+            luminanceAt(image, x, y) / count;
+    });
+    return means;
 }
+
+// The power of a profile at `cycles` (not necessarily whole) across it, its mean removed and
+// a Hann window applied so that a frequency between two whole ones does not leak far.
+double powerAt(const std::vector<double>& values, double cycles) {
+    const double pi = 3.14159265358979323846;
+    const auto n = static_cast<double>(values.size());
+    double mean = 0.0;
+    for (double v : values) {
+        mean += v / n;
+    }
+    double re = 0.0;
+    double im = 0.0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double t = static_cast<double>(i);
+        const double window = 0.5 - 0.5 * std::cos(2.0 * pi * t / (n - 1.0));
+        const double angle = 2.0 * pi * cycles * t / n;
+        re += (values[i] - mean) * window * std::cos(angle);
+        im -= (values[i] - mean) * window * std::sin(angle);
+    }
+    return re * re + im * im;
+}
+
+constexpr double kGridStep = 0.25;      // the frequencies looked at, in cycles across the region
+constexpr double kGridLowest = 8.0;     // below: the region's own large shapes, not a grid
+constexpr double kGridPeakReach = 0.5;  // the peak here may lie this far from the reference's
+constexpr double kGridNear = 1.5;       // the frequencies around the peak: from here ...
+constexpr double kGridFar = 6.0;        // ... to here either side
 
 bool grid(const water::Image& image, const Args& a) {
     const water::ImageRegion r = region(a[2], image);
-    const int cycles = std::atoi(a[3].c_str());
-    const double least = number(a[4], "ratio");
-    if (cycles < 9 || cycles + 8 > r.width / 2) {
-        throw UsageError("'grid' needs 9 <= CYCLES and CYCLES + 8 <= half the region's width");
+    const water::Image flat = water::readPng(a[3], 3);
+    if (flat.width != image.width || flat.height != image.height) {
+        throw UsageError("'grid' compares images of the same size");
     }
+    const std::vector<double> here = profile(image, r, a[4]);
+    const std::vector<double> reference = profile(flat, r, a[4]);
+    const double least = number(a[5], "ratio");
+    const double highest = static_cast<double>(here.size()) / 2.0 - kGridFar;
+    if (highest < kGridLowest) {
+        throw UsageError("'grid' needs a region at least 28 pixels along its axis");
+    }
+    // The grid's frequency: the reference's strongest, where nothing moves the lines.
+    double cycles = kGridLowest;
+    double strongest = -1.0;
+    for (double f = kGridLowest; f <= highest; f += kGridStep) {
+        const double p = powerAt(reference, f);
+        if (p > strongest) {
+            strongest = p;
+            cycles = f;
+        }
+    }
+    double peak = 0.0;
     std::vector<double> around;
-    for (int d = 2; d <= 8; ++d) {
-        around.push_back(rowPower(image, r, cycles - d));
-        around.push_back(rowPower(image, r, cycles + d));
+    for (double d = -kGridFar; d <= kGridFar; d += kGridStep) {
+        const double p = powerAt(here, cycles + d);
+        if (std::abs(d) <= kGridPeakReach) {
+            peak = std::max(peak, p);
+        } else if (std::abs(d) >= kGridNear && cycles + d > 0.0) {
+            around.push_back(p);
+        }
     }
     std::sort(around.begin(), around.end());
-    const double median = 0.5 * (around[around.size() / 2 - 1] + around[around.size() / 2]);
-    // The peak may fall a frequency either side of CYCLES (the region's edges are a pixel off).
-    const double peak = std::max({rowPower(image, r, cycles - 1), rowPower(image, r, cycles),
-                                  rowPower(image, r, cycles + 1)});
+    const double median = around[around.size() / 2];
     const double ratio = peak / std::max(median, 1e-12);
-    std::printf("power at %d cycles across %s: %.1f times the median around it (at least %g)\n",
-                cycles, a[2].c_str(), ratio, least);
+    std::printf(
+        "%s of %s: the grid of %s at %.2f cycles (%.1f pixels) is %.1f times the "
+        "median power around it (at least %g)\n",
+        a[4].c_str(), a[2].c_str(), a[3].c_str(), cycles, static_cast<double>(here.size()) / cycles,
+        ratio, least);
     return ratio >= least;
 }
 
@@ -304,7 +350,7 @@ bool check(const Args& args) {
                   {"color", {color, 5}},           {"samecolor", {sameColor, 6}},
                   {"differs", {differsOrSame, 6}}, {"same", {differsOrSame, 6}},
                   {"changed", {changed, 6}},       {"luminance", {luminance, 4}},
-                  {"stripes", {stripes, 4}},       {"grid", {grid, 5}},
+                  {"stripes", {stripes, 4}},       {"grid", {grid, 6}},
                   {"newred", {newRed, 5}}};
     const auto found = checks.find(args.at(1));
     if (found == checks.end() || found->second.second != args.size()) {
@@ -327,14 +373,15 @@ int main(int argc, char** argv) {
         std::printf("image_probe: the check does not hold\n");
         return 1;
     } catch (const UsageError& error) {
-        std::fprintf(stderr,
-                     "image_probe: %s\nusage: image_probe IMAGE.png size W H | color REGION "
-                     "R,G,B TOLERANCE | samecolor REGION OTHER.png REGION TOLERANCE | differs "
-                     "REGION OTHER.png REGION MIN | same REGION OTHER.png REGION MAX | fewdark "
-                     "REGION LEVEL MAX | changed REGION OTHER.png LEVELS MINSHARE | luminance "
-                     "REGION MIN | stripes REGION MAX | grid REGION CYCLES MINRATIO | newred "
-                     "REGION OTHER.png MAX\n",
-                     error.what());
+        std::fprintf(
+            stderr,
+            "image_probe: %s\nusage: image_probe IMAGE.png size W H | color REGION "
+            "R,G,B TOLERANCE | samecolor REGION OTHER.png REGION TOLERANCE | differs "
+            "REGION OTHER.png REGION MIN | same REGION OTHER.png REGION MAX | fewdark "
+            "REGION LEVEL MAX | changed REGION OTHER.png LEVELS MINSHARE | luminance "
+            "REGION MIN | stripes REGION MAX | grid REGION FLAT.png AXIS MINRATIO | newred "
+            "REGION OTHER.png MAX\n",
+            error.what());
         return 2;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "image_probe: %s\n", error.what());

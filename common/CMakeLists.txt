@@ -20,6 +20,7 @@ add_library(water_core STATIC
     core/lesson_off.cpp
     core/mesh_data.cpp
     core/params.cpp
+    core/params_json.cpp
     core/plot.cpp
     core/procedural.cpp
     core/shader_source.cpp
@@ -50,6 +51,7 @@ add_library(water_app STATIC
     app/frame_target.cpp
     app/gl_diagnostics.cpp
     app/readback.cpp
+    app/panel_json.cpp
     app/run_plan.cpp
     app/session.cpp
     app/ui.cpp

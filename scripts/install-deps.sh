@@ -15,6 +15,7 @@ packages=(
     xvfb xauth                              # a virtual display for headless runs
     mkdocs mkdocs-material python3-pymdownx # the course site (scripts/build-site.sh) and
     libjs-katex                             # its formulas, KaTeX served from the site
+    chromium                                # the browser tests (headless)
 )
 if [ $# -gt 0 ]; then
     packages=("$@")

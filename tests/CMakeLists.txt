@@ -36,6 +36,7 @@ add_executable(unit_tests
     unit/test_nrrd.cpp
     unit/test_optics.cpp
     unit/test_params.cpp
+    unit/test_params_json.cpp
     unit/test_plot.cpp
     unit/test_procedural.cpp
     unit/test_shader_fuzz.cpp
@@ -647,6 +648,16 @@ add_test(NAME "docs: the course site builds with mkdocs --strict"
         -DCHAPTERS=${PROJECT_SOURCE_DIR}/chapters -DWORK=${CMAKE_CURRENT_BINARY_DIR}/site
         -P ${CMAKE_CURRENT_SOURCE_DIR}/site_test.cmake)
 set_tests_properties("docs: the course site builds with mkdocs --strict" PROPERTIES LABELS cli)
+
+# The browser's panel (web/panel.js), made in headless Chromium from each chapter's real
+# parameters (--params-json): a control for each with its range and meaning, and one control of
+# each kind moved, reaching the chapter as --set would and the page's address.
+foreach(chapter IN LISTS water_chapters)
+    add_test(NAME "web: the panel of ${chapter}"
+        COMMAND ${WATER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/panel_test.py
+            $<TARGET_FILE:ch${chapter}> ${PROJECT_SOURCE_DIR})
+    set_tests_properties("web: the panel of ${chapter}" PROPERTIES LABELS web TIMEOUT 120)
+endforeach()
 
 # The costs page (scripts/benchmark.sh makes it; these never measure): it has numbers for
 # every chapter there is and embeds its plots; and the script that writes it reads what

@@ -1,5 +1,6 @@
 #include "common/app/run_plan.hpp"
 
+#include "common/app/panel_json.hpp"
 #include "common/core/image.hpp"
 
 #include <algorithm>
@@ -116,6 +117,10 @@ std::optional<int> planRun(int argc, char** argv, const std::string& program,
     compare.check(params);
     if (options.listParams) {
         std::cout << params.listing();
+        return 0;
+    }
+    if (options.paramsJson) {
+        std::cout << chapterPanelJson(info, params) << "\n";
         return 0;
     }
     plan.startView = chooseView(info, options.view);

@@ -171,6 +171,11 @@ const FlagRule kFlags[] = {
          a.noValue();
          o.listParams = true;
      }},
+    {"--params-json",
+     [](ArgReader& a, Options& o) {
+         a.noValue();
+         o.paramsJson = true;
+     }},
     {"--ui",
      [](ArgReader& a, Options& o) {
          a.noValue();
@@ -323,6 +328,8 @@ std::string usageText(const std::string& program, const std::vector<ExtraFlag>& 
         << "  --set NAME=VALUE      set a chapter parameter (names as in --list-params)\n"
         << "  --list-params         print every parameter: name, value, range, uniform/CPU, "
            "meaning\n"
+        << "  --params-json         print the views and the parameters as JSON (the browser's "
+           "panel)\n"
         << "  --ui                  draw the UI panel in headless frames too\n"
         << "  --benchmark N         render one warm-up frame, then N >= 2 frames, and print the\n"
         << "                        frame time and what each pass costs (not with --frames)\n"

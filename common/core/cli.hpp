@@ -41,6 +41,7 @@ struct Options {
     std::string view;                 // --view: empty means the chapter's default view
     std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
     bool listParams = false;
+    bool paramsJson = false;  // --params-json: the views and parameters as JSON (the web panel's)
     bool ui = false;
     int benchmarkFrames = 0;  // --benchmark N; 0 = off
     std::string shaderDir;    // --shaders DIR; empty = the configured directory

@@ -54,6 +54,7 @@ TEST_CASE("every flag is parsed", "[cli]") {
     CHECK(o.benchmarkFrames == 20);
     CHECK(o.shaderDir == "/tmp/s");
     CHECK(o.listParams);
+    CHECK(parse({"--params-json"}).paramsJson);
     CHECK(*parse({"--frames", "3"}).frames == 3);
     CHECK(parse({"--size=1x1"}).width == 1);
     CHECK(parse({"--help"}).help);

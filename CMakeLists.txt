@@ -18,6 +18,13 @@ option(WATER_BUILD_TESTS "Build the tests" ON)
 # The shader root is fixed at configure time so that a chapter runs from any directory;
 # `--shaders DIR` overrides it at run time.
 set(WATER_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders" CACHE PATH "Root folder of the GLSL sources")
+# Where a chapter finds them when it runs: that folder, or in the browser the copy packaged with
+# the chapter (its .data file, in emscripten's file system).
+if(EMSCRIPTEN)
+    set(WATER_RUN_SHADER_DIR /shaders)
+else()
+    set(WATER_RUN_SHADER_DIR ${WATER_SHADER_DIR})
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(WaterDependencies)
@@ -25,10 +32,12 @@ include(WaterTargets)
 
 add_subdirectory(common)
 add_subdirectory(chapters)
-add_subdirectory(tools)
-add_subdirectory(bench)
+if(NOT EMSCRIPTEN)  # the tools and the benchmarks run on the desktop only
+    add_subdirectory(tools)
+    add_subdirectory(bench)
+endif()
 
-if(WATER_BUILD_TESTS)
+if(WATER_BUILD_TESTS AND NOT EMSCRIPTEN)  # the tests run on the desktop's GL
     enable_testing()
     add_subdirectory(tests)
 endif()

@@ -1,5 +1,6 @@
 # Finds every dependency from the system's packages. A missing one stops configure with
-# the Debian/Ubuntu package that provides it.
+# the Debian/Ubuntu package that provides it. The browser build (emcc) has its own list:
+# cmake/WaterWebDependencies.cmake.
 
 function(water_require_package found package what)
     if(NOT ${found})
@@ -8,6 +9,11 @@ function(water_require_package found package what)
             "(or run scripts/install-deps.sh, which installs everything this project needs)")
     endif()
 endfunction()
+
+if(EMSCRIPTEN)
+    include(WaterWebDependencies)
+    return()
+endif()
 
 find_package(PkgConfig QUIET)
 water_require_package(PKG_CONFIG_FOUND pkg-config "pkg-config")
@@ -57,3 +63,9 @@ add_library(glad STATIC ${_glad_dir}/src/gl.c)
 target_include_directories(glad SYSTEM PUBLIC ${_glad_dir}/include)
 target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# What the layers link for the window and GL, the same names as in the browser build.
+add_library(water_gl_platform INTERFACE)
+target_link_libraries(water_gl_platform INTERFACE glad OpenGL::GL)
+add_library(water_window_platform INTERFACE)
+target_link_libraries(water_window_platform INTERFACE glfw)

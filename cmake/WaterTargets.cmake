@@ -48,11 +48,32 @@ function(water_add_lesson number)
 endfunction()
 
 # water_add_chapter(<NN>_<name>) builds main.cpp of the current chapter folder into
-# bin/ch<NN>_<name>, linked with lesson<NN>.
+# bin/ch<NN>_<name>, linked with lesson<NN>. In the browser build: bin/ch<NN>_<name>.js with
+# the shaders packaged beside it (.data), and its page bin/ch<NN>.html.
 function(water_add_chapter folder)
     string(SUBSTRING ${folder} 0 2 number)
     set(target ch${folder})
     add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
     target_link_libraries(${target} PRIVATE lesson${number} water_warnings)
+    if(EMSCRIPTEN)
+        water_web_chapter(${target} ${number})
+    endif()
     set_property(GLOBAL APPEND PROPERTY WATER_CHAPTERS ${folder})
+endfunction()
+
+# The browser's chapter: a .js (Debian's emcc 3.1.6 crashes making its own .html) and the page
+# made from web/chapter.html.in. The shader folder, and nothing else, is packaged as /shaders.
+function(water_web_chapter target number)
+    set_target_properties(${target} PROPERTIES SUFFIX .js
+                                               CXX_LINKER_LAUNCHER "${WATER_WEB_LINKER_LAUNCHER}")
+    file(GLOB_RECURSE shaders CONFIGURE_DEPENDS ${WATER_SHADER_DIR}/*)
+    target_link_options(${target} PRIVATE
+        --preload-file ${WATER_SHADER_DIR}@${WATER_RUN_SHADER_DIR}
+        -sALLOW_MEMORY_GROWTH=1
+        -sEXIT_RUNTIME=0)
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${shaders})
+    set(WATER_PAGE_SCRIPT ${target}.js)
+    set(WATER_PAGE_TITLE "Chapter ${number}")
+    configure_file(${PROJECT_SOURCE_DIR}/web/chapter.html.in
+                   ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/ch${number}.html @ONLY)
 endfunction()

@@ -7,7 +7,8 @@
 #                        (tested on the driver, label "gl")
 #   water_app    app/    the run loop, the window, the UI panel and the calibration pass
 # Each layer uses only the layers above it in this list. The chapters' lessons stand on them
-# (chapters/NN_name/, cmake/WaterTargets.cmake).
+# (chapters/NN_name/, cmake/WaterTargets.cmake). The browser build (EMSCRIPTEN) differs in a
+# few files only: its stb, its GL copy of encoded bytes, and a UI layer without ImGui.
 
 add_library(water_core STATIC
     core/bitmap_font.cpp
@@ -39,7 +40,11 @@ add_library(water_gl STATIC
     gl/shader.cpp
     gl/texture_insets.cpp
     gl/uniform_check.cpp)
-target_link_libraries(water_gl PUBLIC water_core glad OpenGL::GL PRIVATE water_warnings)
+if(EMSCRIPTEN)
+    # WebGL2 has no switch for the sRGB encoding: encoded bytes are copied by a draw.
+    target_sources(water_gl PRIVATE gl/encoded_copy.cpp)
+endif()
+target_link_libraries(water_gl PUBLIC water_core water_gl_platform PRIVATE water_warnings)
 
 add_library(water_app STATIC
     app/app.cpp
@@ -52,11 +57,17 @@ add_library(water_app STATIC
     app/readback.cpp
     app/run_plan.cpp
     app/session.cpp
-    app/ui.cpp
     app/window.cpp
     app/window_keys.cpp)
-# ImGui is public: chapters draw their own widgets and overlay labels with it.
-target_link_libraries(water_app PUBLIC water_gl PkgConfig::IMGUI PRIVATE glfw water_warnings)
-# ImGui's headers are third-party: keep their warnings out of ours.
-target_include_directories(water_app SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS})
-target_compile_definitions(water_app PRIVATE WATER_SHADER_DIR="${WATER_SHADER_DIR}")
+target_link_libraries(water_app PUBLIC water_gl PRIVATE water_window_platform water_warnings)
+target_compile_definitions(water_app PRIVATE WATER_SHADER_DIR="${WATER_RUN_SHADER_DIR}")
+if(EMSCRIPTEN)
+    # The panel is the page's (HTML), not ImGui's.
+    target_sources(water_app PRIVATE app/ui_web.cpp)
+else()
+    target_sources(water_app PRIVATE app/ui.cpp)
+    # ImGui is public: chapters draw their own widgets and overlay labels with it.
+    target_link_libraries(water_app PUBLIC PkgConfig::IMGUI)
+    # ImGui's headers are third-party: keep their warnings out of ours.
+    target_include_directories(water_app SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS})
+endif()

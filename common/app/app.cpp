@@ -1,4 +1,5 @@
-// runChapter: the command line checked into a plan, then the window and one session.
+// runChapter: the command line checked into a plan, then the window and one session. On the
+// desktop the session's loop runs here; in the browser the page runs it, one frame at a time.
 #include "common/app/app.hpp"
 
 #include "common/app/compare_mode.hpp"
@@ -9,12 +10,17 @@
 #include "common/app/window.hpp"
 #include "common/gl/frame_limits.hpp"
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten/emscripten.h>
+#endif
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace water {
 namespace {
@@ -23,42 +29,82 @@ std::string programName(const char* argv0) {
     return std::filesystem::path(argv0 ? argv0 : "chapter").filename().string();
 }
 
-int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
-    const std::string program = programName(argc > 0 ? argv[0] : nullptr);
-    // Declared before the chapter, so that they outlive its GL objects: the window (with the
-    // GL context, opened only once the command line is checked) and the diagnostics that the
-    // GL debug callback writes to.
+// What one run holds. The members go in the reverse order of their declaration: the session
+// (and with it the shader library and the UI) first, then the chapter's GL objects, and only
+// then the diagnostics that the GL debug callback writes to and the window with the GL context.
+struct ChapterRun {
+    ChapterRun(std::string name, const ChapterFactory& makeChapter)
+        : program(std::move(name)), chapter(makeChapter()), info(chapter->info()), compare(info) {}
+
+    std::string program;
     std::optional<Window> window;
     GlDiagnostics diagnostics;
-    const std::unique_ptr<Chapter> chapter = makeChapter();
-    const ChapterInfo info = chapter->info();
+    std::unique_ptr<Chapter> chapter;
+    ChapterInfo info;
     Params params;
-    chapter->declare(params);
     FrameSettings frameSettings;
-    frameSettings.declare(params);
-    CompareSwitch compare(info);
-    compare.declare(params);  // last: the panel shows its note below it
-
+    CompareSwitch compare;
     RunPlan plan;
+    std::optional<Session> session;
+};
+
+// The parameters, the plan, the window (opened only once the command line is checked) and the
+// session. Returns an exit status when the run ends before its first frame (--help, ...).
+std::optional<int> prepare(ChapterRun& run, int argc, char** argv) {
+    run.chapter->declare(run.params);
+    run.frameSettings.declare(run.params);
+    run.compare.declare(run.params);  // last: the panel shows its note below it
     if (const std::optional<int> status =
-            planRun(argc, argv, program, info, params, compare, plan)) {
-        return *status;
+            planRun(argc, argv, run.program, run.info, run.params, run.compare, run.plan)) {
+        return status;
     }
-    const Options& options = plan.options;
-    window.emplace(plan.headless ? 64 : options.width, plan.headless ? 64 : options.height,
-                   info.title + " - water rendering chapter " + info.id.substr(0, 2),
-                   !plan.headless);
+    const Options& options = run.plan.options;
+    run.window.emplace(run.plan.headless ? 64 : options.width,
+                       run.plan.headless ? 64 : options.height,
+                       run.info.title + " - water rendering chapter " + run.info.id.substr(0, 2),
+                       !run.plan.headless);
     // --size is within the command line's limit; the driver may allow less.
     const std::string refusal =
         frameSizeRefusal(options.width, options.height, queryDriverLimits());
     if (!refusal.empty()) {
         throw std::runtime_error(refusal);
     }
-    // The session (and with it the shader library and the UI) goes before the chapter's GL
-    // objects do, and those before the window and its context.
-    Session session(program, *chapter, info, params, compare, frameSettings, plan, *window,
-                    diagnostics);
-    return session.run();
+    run.session.emplace(run.program, *run.chapter, run.info, run.params, run.compare,
+                        run.frameSettings, run.plan, *run.window, run.diagnostics);
+    return std::nullopt;
+}
+
+#ifdef __EMSCRIPTEN__
+// The browser asks for each frame when it can show one (requestAnimationFrame). The run lives
+// on the heap from its first frame to its last, then goes as it does on the desktop.
+void browserFrame(void* data) {
+    auto* run = static_cast<ChapterRun*>(data);
+    bool more = false;
+    try {
+        more = run->session->step();
+    } catch (const std::exception& error) {
+        std::cerr << run->program << ": " << error.what() << "\n";
+    }
+    if (!more) {
+        emscripten_cancel_main_loop();
+        std::cout << run->program << ": done, exit status " << run->session->exitStatus() << "\n";
+        delete run;
+    }
+}
+#endif
+
+int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
+    auto run = std::make_unique<ChapterRun>(programName(argc > 0 ? argv[0] : nullptr), makeChapter);
+    if (const std::optional<int> status = prepare(*run, argc, argv)) {
+        return *status;
+    }
+#ifdef __EMSCRIPTEN__
+    run->session->start();
+    emscripten_set_main_loop_arg(browserFrame, run.release(), 0, false);
+    return 0;
+#else
+    return run->session->run();
+#endif
 }
 
 }  // namespace

@@ -4,11 +4,15 @@
 // and GL_FRAMEBUFFER_SRGB is on while the chapter draws, so each pixel is encoded as it is
 // stored, with no pass of its own. Then, with `antialias` on, its edges are smoothed
 // (common/gl/edge_smoothing.hpp). The labels and the panel come last, with the encoding off:
-// ImGui draws display colours. The page that says why: docs/01_ads_lighting.md.
+// ImGui draws display colours. The page that says why: docs/01_ads_lighting.md. (In the
+// browser an sRGB target always encodes: common/gl/encoded_copy.hpp says what changes.)
 #pragma once
 
 #include "common/core/params.hpp"
 #include "common/gl/edge_smoothing.hpp"
+#ifdef __EMSCRIPTEN__
+#include "common/gl/encoded_copy.hpp"
+#endif
 #include "common/gl/frame.hpp"
 #include "common/gl/gl_objects.hpp"
 #include "common/gl/gpu_timer.hpp"
@@ -42,6 +46,9 @@ class FrameTarget {
     const FrameSettings& settings_;
     Framebuffer shown_;
     EdgeSmoothing smoothing_;
+#ifdef __EMSCRIPTEN__
+    EncodedCopy toCanvas_;  // present(): WebGL2's blit into the canvas would decode
+#endif
 };
 
 }  // namespace water

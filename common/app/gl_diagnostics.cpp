@@ -7,6 +7,7 @@
 namespace water {
 namespace {
 
+#ifndef __EMSCRIPTEN__
 void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint /*id*/, GLenum severity,
                                GLsizei /*length*/, const GLchar* message, const void* user) {
     auto* diagnostics = static_cast<GlDiagnostics*>(const_cast<void*>(user));
@@ -22,6 +23,7 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint /*id*/, GLenum
         std::cerr << "OpenGL: " << message << "\n";
     }
 }
+#endif
 
 const char* errorName(GLenum error) {
     switch (error) {
@@ -43,11 +45,17 @@ const char* errorName(GLenum error) {
 }  // namespace
 
 void enableDebugOutput(GlDiagnostics& diagnostics) {
+#ifdef __EMSCRIPTEN__
+    // WebGL2 has no debug output: the errors are read each frame (checkGlErrors), and the
+    // browser's console shows its own warnings.
+    (void)diagnostics;
+#else
     if (GLAD_GL_KHR_debug) {
         glEnable(GL_DEBUG_OUTPUT);
         glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
         glDebugMessageCallback(onDebugMessage, &diagnostics);
     }
+#endif
 }
 
 void checkGlErrors(GlDiagnostics& diagnostics, long frame) {

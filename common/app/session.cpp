@@ -46,53 +46,14 @@ LoopStep nextLoopStep(const WindowState& window) {
 }
 
 int Session::run() {
-    setUp();
-    for (long index = 0; plan_.frameLimit < 0 || index < plan_.frameLimit;) {
-        const auto cpuStart = std::chrono::steady_clock::now();
-        const LoopStep step = waitForFrame();
-        if (step == LoopStep::Stop) {
-            break;
-        }
-        if (step == LoopStep::Wait) {
-            continue;
-        }
-        Frame frame;
-        frame.index = index++;
-        chooseTarget(frame);
-        advanceClock(frame);
-        handleInput();
-        placeCamera(frame);
-        const bool split = compare_.active();  // read once: the panel may change it
-        render(frame, split);
-        drawUi(frame, split);
-        if (!checkErrors(frame.index)) {
-            return 1;
-        }
-        finishFrame(frame, cpuStart);
-        checkUniforms();
+    start();
+    while (step()) {
     }
-    report();
-    return 0;
-}
-
-// The window's events since the last frame, and whether to draw. A minimised window sleeps
-// until an event comes (at most half a second, then it looks again): no frames, no CPU.
-LoopStep Session::waitForFrame() const {
-    glfwPollEvents();
-    WindowState state;
-    state.headless = plan_.headless;
-    state.closing = window_.shouldClose();
-    state.iconified = glfwGetWindowAttrib(window_.handle(), GLFW_ICONIFIED) == GLFW_TRUE;
-    window_.framebufferSize(state.framebufferWidth, state.framebufferHeight);
-    const LoopStep step = nextLoopStep(state);
-    if (step == LoopStep::Wait) {
-        glfwWaitEventsTimeout(0.5);
-    }
-    return step;
+    return exitStatus_;
 }
 
 // GL debug output, the input callbacks, the chapter's own resources, the headless target.
-void Session::setUp() {
+void Session::start() {
     enableDebugOutput(diagnostics_);
     cameraInput_.attach(window_.handle());
 
@@ -112,6 +73,56 @@ void Session::setUp() {
     }
     showUi_ = !plan_.headless || options_.ui;
     startClock_ = glfwGetTime();
+}
+
+// One turn of the loop: a frame, unless the window has none to show now. False when the run is
+// over: all its frames drawn (then the benchmark's report), the window closed, or an error.
+bool Session::step() {
+    if (plan_.frameLimit >= 0 && frameIndex_ >= plan_.frameLimit) {
+        report();
+        return false;
+    }
+    const auto cpuStart = std::chrono::steady_clock::now();
+    const LoopStep next = waitForFrame();
+    if (next == LoopStep::Stop) {
+        report();
+        return false;
+    }
+    if (next == LoopStep::Wait) {
+        return true;
+    }
+    Frame frame;
+    frame.index = frameIndex_++;
+    chooseTarget(frame);
+    advanceClock(frame);
+    handleInput();
+    placeCamera(frame);
+    const bool split = compare_.active();  // read once: the panel may change it
+    render(frame, split);
+    drawUi(frame, split);
+    if (!checkErrors(frame.index)) {
+        exitStatus_ = 1;
+        return false;
+    }
+    finishFrame(frame, cpuStart);
+    checkUniforms();
+    return true;
+}
+
+// The window's events since the last frame, and whether to draw. A minimised window sleeps
+// until an event comes (at most half a second, then it looks again): no frames, no CPU.
+LoopStep Session::waitForFrame() const {
+    glfwPollEvents();
+    WindowState state;
+    state.headless = plan_.headless;
+    state.closing = window_.shouldClose();
+    state.iconified = glfwGetWindowAttrib(window_.handle(), GLFW_ICONIFIED) == GLFW_TRUE;
+    window_.framebufferSize(state.framebufferWidth, state.framebufferHeight);
+    const LoopStep step = nextLoopStep(state);
+    if (step == LoopStep::Wait) {
+        glfwWaitEventsTimeout(0.5);
+    }
+    return step;
 }
 
 // The surface this frame draws into and its size: headless --size, or the window's.
@@ -213,7 +224,7 @@ void Session::drawUi(const Frame& frame, bool split) {
         } else {
             chapter_.overlay(frame);
         }
-        if (showUi_) {
+        if (showUi_ && panelOverImage()) {
             drawChapterPanel(panel, params_, timer_, [this] { chapter_.ui(); });
         }
         if (pass == 0) {

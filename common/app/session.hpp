@@ -42,9 +42,13 @@ class Session {
 
     // Runs the frames; returns the exit status (1 at the first OpenGL error of a headless run).
     int run();
+    // The same loop one turn at a time, for a caller that owns the loop (the browser's page):
+    // start(), then step() for each frame until it returns false; then exitStatus().
+    void start();
+    bool step();
+    int exitStatus() const { return exitStatus_; }
 
   private:
-    void setUp();
     LoopStep waitForFrame() const;
     void chooseTarget(Frame& frame);
     void advanceClock(Frame& frame);
@@ -88,6 +92,8 @@ class Session {
     std::vector<double> calibrationTimes_;
     UniformCheck uniformCheck_;
     std::vector<std::string> uniformWarnings_;
+    long frameIndex_ = 0;
+    int exitStatus_ = 0;
 };
 
 }  // namespace water

@@ -190,6 +190,10 @@ void popLabelClip() {
     ImGui::GetBackgroundDrawList()->PopClipRect();
 }
 
+bool panelOverImage() {
+    return true;
+}
+
 bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& timer,
                       const std::function<void()>& chapterWidgets) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);

@@ -1,5 +1,6 @@
 // The Dear ImGui layer and the panel every chapter shows: title, summary, docs page,
 // parameters (made from the chapter's declaration), per-pass GPU times and FPS. F1 hides it.
+// Desktop: common/app/ui.cpp. Browser: common/app/ui_web.cpp (no ImGui there).
 #pragma once
 
 #include "common/core/params.hpp"
@@ -62,6 +63,10 @@ void drawLinePlot(const PlotFrame& frame, const std::vector<PlotSeries>& series,
 // half's labels inside its half.
 void pushLabelClip(float left, float right);
 void popLabelClip();
+
+// Whether this build draws the panel over the image: the desktop's does (ImGui); the browser's
+// has no ImGui (Debian ships no sources to compile it with emcc) and leaves it to the page.
+bool panelOverImage();
 
 // The chapter panel; returns true if a parameter changed.
 // `chapterWidgets`, if given, draws the chapter's own widgets at the end of the panel.

@@ -22,6 +22,7 @@ void onGlfwError(int code, const char* description) {
     lastGlfwError() = std::string(description) + " (GLFW error " + std::to_string(code) + ")";
 }
 
+#ifndef __EMSCRIPTEN__
 // What the system offers when a 3.3 core context cannot be had: a context with no version
 // requested, asked for its version string.
 std::string offeredVersion() {
@@ -40,6 +41,7 @@ std::string offeredVersion() {
     glfwDestroyWindow(probe);
     return offered;
 }
+#endif
 
 }  // namespace
 
@@ -65,6 +67,18 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
         throw std::runtime_error("cannot open a window: " + lastGlfwError() +
                                  ". Without a display, run under xvfb-run -a");
     }
+#ifdef __EMSCRIPTEN__
+    // The canvas's WebGL2 context: its functions are linked in, nothing to load. The browser
+    // paces the frames (common/app/session.cpp), so there is no swap interval to set.
+    (void)visible;
+    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    if (window_ == nullptr) {
+        glfwTerminate();
+        throw std::runtime_error("WebGL2 is required, but this browser gives no WebGL2 context (" +
+                                 lastGlfwError() + ")");
+    }
+    glfwMakeContextCurrent(window_);
+#else
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -89,6 +103,7 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
                                  offered);
     }
     glfwSwapInterval(visible ? 1 : 0);
+#endif
 }
 
 Window::~Window() {

@@ -1,4 +1,5 @@
-// A GLFW window with an OpenGL 3.3 core context (forward compatible, so macOS works).
+// A GLFW window with an OpenGL 3.3 core context (forward compatible, so macOS works); in the
+// browser, the page's canvas with a WebGL2 context.
 #pragma once
 
 #include <string>

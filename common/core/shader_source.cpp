@@ -345,6 +345,28 @@ void addDefines(ShaderSource& source, const std::string& defines) {
     }
 }
 
+std::string glslEs300(const std::string& text, const std::string& name) {
+    const std::size_t end = text.find('\n');
+    if (text.rfind("#version 330", 0) != 0 || end == std::string::npos) {
+        throw ShaderError(name +
+                          ":1: the browser build needs `#version 330 core` as the first line");
+    }
+    // ES has no default precision for floats in fragment shaders, nor for most sampler types.
+    static const char* const kPreamble =
+        "#version 300 es\n"
+        "precision highp float;\n"
+        "precision highp int;\n"
+        "precision highp sampler2D;\n"
+        "precision highp sampler3D;\n"
+        "precision highp samplerCube;\n"
+        "precision highp sampler2DShadow;\n"
+        "precision highp sampler2DArray;\n"
+        "precision highp isampler2D;\n"
+        "precision highp usampler2D;\n"
+        "#line 2 0";
+    return kPreamble + text.substr(end);
+}
+
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& files) {
     std::string out;
     forEachLine(log, [&](std::string_view line, int) {

@@ -53,6 +53,14 @@ ShaderSource shaderSourceFromText(const std::string& name, const std::string& te
 // empty defines.
 void addDefines(ShaderSource& source, const std::string& defines);
 
+// The same shader as GLSL ES 3.00, for WebGL2 (the browser build compiles every shader through
+// this): the first line, `#version 330 core`, becomes `#version 300 es` with a default
+// precision of highp for floats, ints and every sampler type, and a #line directive keeps the
+// file's line numbers. GLSL 3.30 that ES lacks (gl_ClipDistance, ...) is not rewritten: the
+// driver's error names it. Throws ShaderError, naming `name`, if the first line is not a
+// `#version 330` line.
+std::string glslEs300(const std::string& text, const std::string& name);
+
 // Rewrites a driver's compile log so each "0:12(5): error ..." (Mesa), "0(12) : error ..."
 // (NVIDIA) or "ERROR: 0:12: ..." (AMD, Apple) line reads "path:12: error ...". Other lines
 // pass through, empty ones are dropped, and each is cut to kMaxLogLineChars.

@@ -3,18 +3,38 @@
 #include <algorithm>
 
 namespace water {
+namespace {
+
+// In the browser an sRGB picture encodes what the smoothing writes (there is no switch to turn
+// that off): the shader writes linear light there.
+#ifdef __EMSCRIPTEN__
+constexpr const char* kTargetEncodes = "#define TARGET_ENCODES 1\n";
+#else
+constexpr const char* kTargetEncodes = "";
+#endif
+
+}  // namespace
 
 EdgeSmoothing::EdgeSmoothing(ShaderLibrary& shaders)
     : findEdges_(&shaders.load("common/fullscreen.vert", "common/edge_smoothing.frag",
                                "#define FIND_EDGES 1\n")),
-      smooth_(&shaders.load("common/fullscreen.vert", "common/edge_smoothing.frag")),
-      bytes_(GL_RGBA8) {}
+      smooth_(
+          &shaders.load("common/fullscreen.vert", "common/edge_smoothing.frag", kTargetEncodes)),
+#ifdef __EMSCRIPTEN__
+      copy_(shaders),
+#endif
+      bytes_(GL_RGBA8) {
+}
 
 void EdgeSmoothing::apply(const Framebuffer& picture) {
     // A texture cannot be read where it is written: the passes read a copy. Its bytes are the
     // picture's encoded values as they are (an sRGB texture would be decoded as it is read).
     bytes_.resize(picture.width(), picture.height());
+#ifdef __EMSCRIPTEN__
+    copy_.draw(picture.color(), bytes_.id(), picture.width(), picture.height());
+#else
     copyColorBytes(picture, bytes_);
+#endif
 
     picture.bind();
     glDisable(GL_DEPTH_TEST);

@@ -6,6 +6,9 @@
 #pragma once
 
 #include "common/gl/gl_objects.hpp"
+#ifdef __EMSCRIPTEN__
+#include "common/gl/encoded_copy.hpp"
+#endif
 #include "common/gl/mesh.hpp"
 #include "common/gl/shader.hpp"
 
@@ -15,12 +18,16 @@ class EdgeSmoothing {
   public:
     explicit EdgeSmoothing(ShaderLibrary& shaders);
     // Smooths the edges of `picture` (its colour GL_SRGB8_ALPHA8 or GL_RGBA8, its depth and
-    // stencil free to use) in place. Needs GL_FRAMEBUFFER_SRGB off: it writes display values.
+    // stencil free to use) in place. Needs GL_FRAMEBUFFER_SRGB off: it writes display values
+    // (in the browser, where an sRGB target always encodes, it writes linear light there).
     void apply(const Framebuffer& picture);
 
   private:
     const Program* findEdges_;
     const Program* smooth_;
+#ifdef __EMSCRIPTEN__
+    EncodedCopy copy_;  // the picture's bytes into bytes_ (a WebGL2 blit would decode them)
+#endif
     Framebuffer bytes_;  // the picture's bytes, read while the picture is written
     FullscreenTriangle triangle_;
 };

@@ -184,6 +184,16 @@ void Framebuffer::bind() const {
 }
 
 void copyColorBytes(const Framebuffer& from, const Framebuffer& to, ByteCopy how) {
+#ifdef __EMSCRIPTEN__
+    // WebGL2 has neither glCopyImageSubData nor a switch for the encoding, and a blit between
+    // an sRGB and a linear target converts: only a blit between alike targets copies bytes.
+    (void)how;
+    if ((from.colorFormat() == GL_SRGB8_ALPHA8) != (to.colorFormat() == GL_SRGB8_ALPHA8)) {
+        throw std::logic_error(
+            "copyColorBytes: in WebGL2 a blit between an sRGB and a linear target converts "
+            "(copy with common/gl/encoded_copy.hpp)");
+    }
+#else
     if (how == ByteCopy::Fastest && GLAD_GL_ARB_copy_image != 0) {
         glCopyImageSubData(from.color().id(), GL_TEXTURE_2D, 0, 0, 0, 0, to.color().id(),
                            GL_TEXTURE_2D, 0, 0, 0, 0, from.width(), from.height(), 1);
@@ -191,13 +201,16 @@ void copyColorBytes(const Framebuffer& from, const Framebuffer& to, ByteCopy how
     }
     const GLboolean encoding = glIsEnabled(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_FRAMEBUFFER_SRGB);
+#endif
     glBindFramebuffer(GL_READ_FRAMEBUFFER, from.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.id());
     glBlitFramebuffer(0, 0, from.width(), from.height(), 0, 0, from.width(), from.height(),
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
+#ifndef __EMSCRIPTEN__
     if (encoding == GL_TRUE) {
         glEnable(GL_FRAMEBUFFER_SRGB);
     }
+#endif
 }
 
 }  // namespace water

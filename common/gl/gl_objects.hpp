@@ -125,7 +125,8 @@ class Framebuffer {
 // Copies the colour of `from` into `to` (same size, formats of the same bytes per texel, e.g.
 // GL_SRGB8_ALPHA8 into GL_RGBA8) byte for byte: no decoding, no encoding. glCopyImageSubData
 // where the driver has it (GL 4.3, ARB_copy_image), else (or with ByteCopy::Blit, which the
-// test of both uses) a blit with GL_FRAMEBUFFER_SRGB off.
+// test of both uses) a blit with GL_FRAMEBUFFER_SRGB off. In the browser (WebGL2) a blit, between
+// targets that encode alike only (common/gl/encoded_copy.hpp copies the others).
 enum class ByteCopy { Fastest, Blit };
 void copyColorBytes(const Framebuffer& from, const Framebuffer& to,
                     ByteCopy how = ByteCopy::Fastest);

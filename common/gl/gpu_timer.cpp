@@ -13,6 +13,7 @@ GpuTimer::Scope::Scope(GpuTimer& timer, const std::string& pass)
         glFinish();  // what came before is not this pass's cost
         start_ = std::chrono::steady_clock::now();
     }
+#ifndef __EMSCRIPTEN__  // WebGL2 has no GL_TIME_ELAPSED (only an extension, often refused)
     Query query;
     if (timer_.spare_.empty()) {
         query = makeQuery();
@@ -22,11 +23,14 @@ GpuTimer::Scope::Scope(GpuTimer& timer, const std::string& pass)
     }
     glBeginQuery(GL_TIME_ELAPSED, query.id());
     timer_.pending_.push_back(Pending{pass_, std::move(query)});
+#endif
     timer_.active_ = true;
 }
 
 GpuTimer::Scope::~Scope() {
+#ifndef __EMSCRIPTEN__
     glEndQuery(GL_TIME_ELAPSED);
+#endif
     timer_.active_ = false;
     if (timer_.finishEachPass_) {
         glFinish();
@@ -47,6 +51,7 @@ std::size_t GpuTimer::passIndex(const std::string& name) {
 }
 
 void GpuTimer::collect(bool wait) {
+#ifndef __EMSCRIPTEN__  // (no queries there: nothing is pending)
     std::size_t done = 0;
     for (; done < pending_.size(); ++done) {
         const GLuint id = pending_[done].query.id();
@@ -64,6 +69,7 @@ void GpuTimer::collect(bool wait) {
         spare_.push_back(std::move(pending_[done].query));
     }
     pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
+#endif
     // Keep the UI's history short when nobody benchmarks.
     for (PassTimes& pass : passes_) {
         if (!wait && pass.milliseconds.size() > 240) {

@@ -5,6 +5,7 @@
 // they are flushed, so its timer queries only separate passes that draw into different
 // framebuffers. Benchmarks therefore also finish each pass (glFinish before and after it)
 // and time it on the clock: slower overall, but an honest cost per pass on any driver.
+// In the browser only that clock time exists: WebGL2 has no timer queries of its own.
 #pragma once
 
 #include "common/gl/gl_objects.hpp"

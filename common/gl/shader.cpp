@@ -28,7 +28,13 @@ std::string infoLog(GLuint object, bool isProgram) {
 
 ShaderObject compile(GLenum stage, const ShaderSource& source) {
     ShaderObject shader(glCreateShader(stage));
+#ifdef __EMSCRIPTEN__  // WebGL2 compiles GLSL ES 3.00 only
+    const std::string es =
+        glslEs300(source.text, source.files.empty() ? "<source>" : source.files.front());
+    const char* text = es.c_str();
+#else
     const char* text = source.text.c_str();
+#endif
     glShaderSource(shader.id(), 1, &text, nullptr);
     glCompileShader(shader.id());
     GLint ok = GL_FALSE;

@@ -13,6 +13,9 @@
 #ifndef FIND_EDGES
 #define FIND_EDGES 0
 #endif
+#ifndef TARGET_ENCODES
+#define TARGET_ENCODES 0
+#endif
 uniform sampler2D picture;
 out vec4 fragColor;
 
@@ -108,6 +111,11 @@ void main() {
     float subpixel = standsOut * standsOut * 0.75;
 
     float share = max(alongEdge, subpixel);
-    fragColor = vec4(srgbFromLinear(mix(linearFromSrgb(c), linearFromSrgb(across), share)), 1.0);
+    vec3 mixed = mix(linearFromSrgb(c), linearFromSrgb(across), share);
+#if TARGET_ENCODES  // the browser's sRGB target encodes what it is given (edge_smoothing.cpp)
+    fragColor = vec4(mixed, 1.0);
+#else
+    fragColor = vec4(srgbFromLinear(mixed), 1.0);
+#endif
 #endif
 }

@@ -73,6 +73,7 @@ function(water_web_chapter target number)
         -sEXIT_RUNTIME=0)
     set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${shaders})
     set(WATER_PAGE_SCRIPT ${target}.js)
+    set(WATER_PAGE_PROGRAM ${target})
     set(WATER_PAGE_TITLE "Chapter ${number}")
     configure_file(${PROJECT_SOURCE_DIR}/web/chapter.html.in
                    ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/ch${number}.html @ONLY)

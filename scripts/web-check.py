@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Runs the browser build of chapters in headless Chromium and compares each picture with the
+desktop's golden image of the same view, size and time (tests/golden/). Standard library only.
+
+    scripts/build-web.sh && python3 scripts/web-check.py [--keep DIR] [NN:VIEW ...]
+
+Default: chapter 01's three golden views. For each, the page build-web/site/chNN.html is loaded
+with ?time=2&size=320x180&view=VIEW (the golden tests' settings), in a window of that size, and
+its screenshot compared with tests/golden/<chapter>_<view>.png. Any message on the page's
+console fails the check (a chapter prints nothing while it runs well).
+
+The tolerance, for two rasterisers (SwiftShader here, Mesa's llvmpipe for the references): a
+mean difference of at most 0.5 levels, and at most 0.5% of the pixels off by more than 16
+levels in a channel. What differs is where each rasteriser puts an edge's pixels (a silhouette,
+the horizon row) and the last bit of rounding in the lighting; chapter 01 measured 0.04 to 0.18
+levels of mean and 0.04% to 0.21% of pixels beyond 16.
+"""
+import argparse
+import functools
+import http.server
+import pathlib
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import threading
+import zlib
+
+REPO = pathlib.Path(__file__).resolve().parent.parent
+SITE = REPO / "build-web" / "site"
+GOLDEN = REPO / "tests" / "golden"
+WIDTH, HEIGHT, TIME = 320, 180, 2
+MAX_MEAN, MAX_BEYOND_SHARE, BEYOND = 0.5, 0.005, 16
+DEFAULT_CASES = ["01:front", "01:side", "01:top"]
+
+
+def read_png(path):
+    """(width, height, rows of RGB bytes) of an 8-bit RGB or RGBA PNG without interlacing."""
+    data = pathlib.Path(path).read_bytes()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError(f"{path}: not a PNG")
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    width, height, depth, colour, _, _, interlace = header
+    channels = {2: 3, 6: 4}.get(colour)
+    if depth != 8 or channels is None or interlace != 0:
+        raise ValueError(f"{path}: only 8-bit RGB or RGBA PNGs without interlacing are read")
+    raw, stride = zlib.decompress(idat), width * channels
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        start = y * (stride + 1)
+        kind, row = raw[start], bytearray(raw[start + 1:start + 1 + stride])
+        for i in range(stride):
+            left = row[i - channels] if i >= channels else 0
+            up = previous[i]
+            corner = previous[i - channels] if i >= channels else 0
+            if kind == 1:
+                row[i] = (row[i] + left) & 255
+            elif kind == 2:
+                row[i] = (row[i] + up) & 255
+            elif kind == 3:
+                row[i] = (row[i] + (left + up) // 2) & 255
+            elif kind == 4:
+                p = left + up - corner
+                pa, pb, pc = abs(p - left), abs(p - up), abs(p - corner)
+                row[i] = (row[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else corner)) & 255
+        previous = row
+        rgb = bytearray()
+        for x in range(width):
+            rgb += row[x * channels:x * channels + 3]
+        rows.append(bytes(rgb))
+    return width, height, rows
+
+
+def difference(rendered, reference):
+    """(mean difference in levels, share of pixels off by more than BEYOND in a channel)."""
+    (w, h, a), (w2, h2, b) = read_png(rendered), read_png(reference)
+    if (w, h) != (w2, h2):
+        raise ValueError(f"{rendered} is {w}x{h}, {reference} is {w2}x{h2}")
+    total, beyond = 0, 0
+    for row_a, row_b in zip(a, b):
+        for x in range(0, len(row_a), 3):
+            d = [abs(row_a[x + c] - row_b[x + c]) for c in range(3)]
+            total += sum(d)
+            beyond += max(d) > BEYOND
+    return total / (w * h * 3), beyond / (w * h)
+
+
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def serve(folder):
+    """An HTTP server for `folder` on 127.0.0.1, on a free port, in a thread."""
+    handler = functools.partial(QuietHandler, directory=str(folder))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+def screenshot(chromium, url, out):
+    """Loads `url` in headless Chromium (SwiftShader's WebGL2) and writes its screenshot to
+    `out`. Returns the page's console messages."""
+    with tempfile.TemporaryDirectory() as profile:
+        result = subprocess.run(
+            [chromium, "--headless=new", "--no-sandbox", "--use-angle=swiftshader",
+             "--enable-unsafe-swiftshader", "--enable-logging=stderr", "--log-level=0",
+             f"--user-data-dir={profile}", f"--screenshot={out}",
+             f"--window-size={WIDTH},{HEIGHT}", "--virtual-time-budget=5000", url],
+            capture_output=True, text=True, timeout=180)
+    if not pathlib.Path(out).exists():
+        raise RuntimeError(f"chromium wrote no screenshot of {url}:\n{result.stderr}")
+    return [line for line in result.stderr.splitlines() if re.search(r":CONSOLE[(:]", line)]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("cases", nargs="*", default=DEFAULT_CASES, help="NN:VIEW, e.g. 01:front")
+    parser.add_argument("--keep", help="folder to keep the screenshots in")
+    parser.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
+    args = parser.parse_args()
+    out_dir = pathlib.Path(args.keep or tempfile.mkdtemp(prefix="web-check-"))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    server = serve(SITE)
+    failed = 0
+    for case in args.cases:
+        number, _, view = case.partition(":")
+        page = SITE / f"ch{number}.html"
+        references = sorted(GOLDEN.glob(f"{number}_*_{view}.png"))
+        if not page.exists() or len(references) != 1:
+            print(f"{case}: no page {page.name} in {SITE} (scripts/build-web.sh {number}), "
+                  f"or no single golden image of view '{view}'")
+            failed += 1
+            continue
+        reference = references[0]
+        shot = out_dir / f"web_{reference.name}"
+        url = (f"http://127.0.0.1:{server.server_port}/{page.name}"
+               f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}")
+        console = screenshot(args.chromium, url, shot)
+        mean, share = difference(shot, reference)
+        ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and not console
+        failed += not ok
+        print(f"{case}: {'ok' if ok else 'FAILED'}: mean {mean:.3f} levels (at most {MAX_MEAN}), "
+              f"{100 * share:.2f}% of pixels beyond {BEYOND} (at most {100 * MAX_BEYOND_SHARE}%), "
+              f"{len(console)} console messages; {shot} against {reference.relative_to(REPO)}")
+        for line in console:
+            print(f"    console: {line}")
+    server.shutdown()
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -31,6 +31,7 @@ target_link_libraries(water_core PUBLIC glm::glm Threads::Threads PRIVATE PkgCon
 target_compile_definitions(water_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 
 add_library(water_gl STATIC
+    gl/clip_distance.cpp
     gl/edge_smoothing.cpp
     gl/frame.cpp
     gl/frame_limits.cpp

@@ -14,7 +14,7 @@ site="$build/site"
 # The chapters that run in the browser so far (the others need what docs/web.md lists).
 chapters=("$@")
 if [ ${#chapters[@]} -eq 0 ]; then
-    chapters=(01)
+    chapters=(01 02)
 fi
 
 for tool in emcc cmake; do

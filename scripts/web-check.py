@@ -2,18 +2,24 @@
 """Runs the browser build of chapters in headless Chromium and compares each picture with the
 desktop's golden image of the same view, size and time (tests/golden/). Standard library only.
 
-    scripts/build-web.sh && python3 scripts/web-check.py [--keep DIR] [NN:VIEW ...]
+    scripts/build-web.sh && python3 scripts/web-check.py [--gpu mesa|swiftshader] [NN:VIEW ...]
 
-Default: chapter 01's three golden views. For each, the page build-web/site/chNN.html is loaded
-with ?time=2&size=320x180&view=VIEW (the golden tests' settings), in a window of that size, and
-its screenshot compared with tests/golden/<chapter>_<view>.png. Any message on the page's
-console fails the check (a chapter prints nothing while it runs well).
+Default: the golden views of the chapters ported so far (01, 02). For each, the page
+build-web/site/chNN.html is loaded with ?time=2&size=320x180&view=VIEW (the golden tests'
+settings), in a window of that size, and its screenshot compared with
+tests/golden/<chapter>_<view>.png. Any message on the page's console fails the check (a chapter
+prints nothing while it runs well).
 
-The tolerance, for two rasterisers (SwiftShader here, Mesa's llvmpipe for the references): a
-mean difference of at most 0.5 levels, and at most 0.5% of the pixels off by more than 16
-levels in a channel. What differs is where each rasteriser puts an edge's pixels (a silhouette,
-the horizon row) and the last bit of rounding in the lighting; chapter 01 measured 0.04 to 0.18
-levels of mean and 0.04% to 0.21% of pixels beyond 16.
+Chromium draws WebGL2 through ANGLE, on one of two CPU rasterisers:
+  mesa         (default) ANGLE on OpenGL, that is Mesa's llvmpipe on a virtual display
+               (xvfb-run): the rasteriser the references were made with. Chapters 01 and 02
+               measured a mean of at most 0.007 levels there, and at most 2 pixels beyond 16.
+  swiftshader  ANGLE on SwiftShader (--use-angle=swiftshader), which needs no display. Its
+               edges and roundings differ a little (chapter 01: a mean of 0.04 to 0.18 levels,
+               0.04% to 0.21% of the pixels beyond 16), and from under chapter 02's water it
+               draws a piece of the deck's underside that llvmpipe culls (02:below fails).
+The tolerance holds for both: a mean difference of at most 0.5 levels, and at most 0.5% of the
+pixels off by more than 16 levels in a channel.
 """
 import argparse
 import functools
@@ -33,7 +39,7 @@ SITE = REPO / "build-web" / "site"
 GOLDEN = REPO / "tests" / "golden"
 WIDTH, HEIGHT, TIME = 320, 180, 2
 MAX_MEAN, MAX_BEYOND_SHARE, BEYOND = 0.5, 0.005, 16
-DEFAULT_CASES = ["01:front", "01:side", "01:top"]
+DEFAULT_CASES = ["01:front", "01:side", "01:top", "02:above", "02:below"]
 
 
 def read_png(path):
@@ -108,15 +114,18 @@ def serve(folder):
     return server
 
 
-def screenshot(chromium, url, out):
-    """Loads `url` in headless Chromium (SwiftShader's WebGL2) and writes its screenshot to
-    `out`. Returns the page's console messages."""
+def screenshot(chromium, gpu, url, out):
+    """Loads `url` in headless Chromium and writes its screenshot to `out`. Returns the page's
+    console messages."""
+    backend = {"mesa": ["--use-gl=angle", "--use-angle=gl", "--ignore-gpu-blocklist"],
+               "swiftshader": ["--use-angle=swiftshader", "--enable-unsafe-swiftshader"]}[gpu]
+    display = ["xvfb-run", "-a"] if gpu == "mesa" else []
     with tempfile.TemporaryDirectory() as profile:
         result = subprocess.run(
-            [chromium, "--headless=new", "--no-sandbox", "--use-angle=swiftshader",
-             "--enable-unsafe-swiftshader", "--enable-logging=stderr", "--log-level=0",
-             f"--user-data-dir={profile}", f"--screenshot={out}",
-             f"--window-size={WIDTH},{HEIGHT}", "--virtual-time-budget=5000", url],
+            display + [chromium, "--headless=new", "--no-sandbox", *backend,
+                       "--enable-logging=stderr", "--log-level=0", f"--user-data-dir={profile}",
+                       f"--screenshot={out}", f"--window-size={WIDTH},{HEIGHT}",
+                       "--virtual-time-budget=5000", url],
             capture_output=True, text=True, timeout=180)
     if not pathlib.Path(out).exists():
         raise RuntimeError(f"chromium wrote no screenshot of {url}:\n{result.stderr}")
@@ -127,6 +136,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("cases", nargs="*", default=DEFAULT_CASES, help="NN:VIEW, e.g. 01:front")
     parser.add_argument("--keep", help="folder to keep the screenshots in")
+    parser.add_argument("--gpu", choices=["mesa", "swiftshader"], default="mesa",
+                        help="the rasteriser under Chromium's WebGL2 (see above)")
     parser.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     args = parser.parse_args()
     out_dir = pathlib.Path(args.keep or tempfile.mkdtemp(prefix="web-check-"))
@@ -146,7 +157,7 @@ def main():
         shot = out_dir / f"web_{reference.name}"
         url = (f"http://127.0.0.1:{server.server_port}/{page.name}"
                f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}")
-        console = screenshot(args.chromium, url, shot)
+        console = screenshot(args.chromium, args.gpu, url, shot)
         mean, share = difference(shot, reference)
         ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and not console
         failed += not ok

@@ -3,6 +3,7 @@
 #include "chapters/01_ads_lighting/object_uniforms.hpp"
 #include "common/core/mesh_data.hpp"
 #include "common/core/procedural.hpp"
+#include "common/gl/clip_distance.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -209,12 +210,12 @@ void PoolScene::drawSky(const Program& sky, const WorldView& world) const {
     // (shaders/02_reflection_refraction/sky.vert), also in a pass that does not clip otherwise.
     sky.set("deckY", layout_.deckY);
     sky.set("deckHalfWidth", layout_.deckHalfWidth);
-    const bool clipping = glIsEnabled(GL_CLIP_DISTANCE0) == GL_TRUE;
-    glEnable(GL_CLIP_DISTANCE0);
+    const bool clipping = clipDistance0On();
+    setClipDistance0(true);
     sky_.bind(0);
     skyCube_->draw();
     if (!clipping) {
-        glDisable(GL_CLIP_DISTANCE0);
+        setClipDistance0(false);
     }
     glEnable(GL_CULL_FACE);
     glDepthFunc(GL_LESS);

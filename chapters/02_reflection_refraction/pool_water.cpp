@@ -1,5 +1,8 @@
 #include "chapters/02_reflection_refraction/pool_water.hpp"
 
+#include "common/core/background.hpp"
+#include "common/gl/clip_distance.hpp"
+
 #include <cmath>
 
 namespace water {
@@ -39,8 +42,8 @@ void PoolWater::declare(Params& params) {
                     "I_global: light from the sky");
     params_ = &params;
     // The sky's faces need no GL context: made on another thread now, they are ready by the
-    // time the window has opened and setup() needs them.
-    skyFaces_ = std::async(std::launch::async, makePoolSkyFaces);
+    // time the window has opened and setup() needs them (in the browser, made then).
+    skyFaces_ = inBackground(makePoolSkyFaces);
 }
 
 void PoolWater::setup(SetupContext& context) {
@@ -118,7 +121,7 @@ void PoolWater::drawPasses(const Frame& frame, GpuTimer& timer) {
     // Both textures are sampled only where the water lies on screen: nothing else is drawn.
     // The sky is drawn only where a pass looks into the air: the mirror from above, the view
     // through the surface from below, and the camera's own view from above (drawSky()).
-    glEnable(GL_CLIP_DISTANCE0);
+    setClipDistance0(true);
     {
         auto pass = timer.pass("reflection");
         reflection_->bind();
@@ -154,7 +157,7 @@ void PoolWater::drawPasses(const Frame& frame, GpuTimer& timer) {
                     cameraAtSurface(frame) ? kKeepEverything : cameraSide, std::nullopt},
                    Pass::Camera, below);
     }
-    glDisable(GL_CLIP_DISTANCE0);
+    setClipDistance0(false);
 }
 
 void PoolWater::drawWater(const Frame& frame, GpuTimer& timer) {

@@ -3,6 +3,7 @@
 #include "chapters/07_animated_water/underwater_light.hpp"
 #include "common/app/ui.hpp"
 #include "common/core/mesh_data.hpp"
+#include "common/gl/clip_distance.hpp"
 
 #include <cmath>
 #include <string>
@@ -159,11 +160,11 @@ void CausticWater::drawShadows() {
     pool().drawDepth(*depth_, {above.view, above.projection, toSun * 100.0f,
                                glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), std::nullopt});
     // Only what lies under the water stands in the light's way there.
-    glEnable(GL_CLIP_DISTANCE0);
+    setClipDistance0(true);
     shadowBelow_->bind();
     pool().drawDepth(*depth_, {below.view, below.projection, -flatDown * 100.0f,
                                clipPlaneBelow(waterHeight(), 0.0f), std::nullopt});
-    glDisable(GL_CLIP_DISTANCE0);
+    setClipDistance0(false);
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
 

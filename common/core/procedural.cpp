@@ -1,5 +1,7 @@
 #include "common/core/procedural.hpp"
 
+#include "common/core/background.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -223,7 +225,7 @@ std::array<Image, 6> makeSkyCubeMap(int faceSize, glm::vec3 sunDirection, const 
     };
     // The faces share nothing but `setup`: half of them on a second thread halves the wait
     // at start-up (about 25 ms of work for 256 x 256 faces).
-    std::future<std::array<Image, 3>> second = std::async(std::launch::async, [&makeFace] {
+    std::future<std::array<Image, 3>> second = inBackground([&makeFace] {
         return std::array<Image, 3>{makeFace(3), makeFace(4), makeFace(5)};
     });
     std::array<Image, 6> faces{makeFace(0), makeFace(1), makeFace(2)};

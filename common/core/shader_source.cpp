@@ -1,6 +1,7 @@
 #include "common/core/shader_source.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -345,14 +346,23 @@ void addDefines(ShaderSource& source, const std::string& defines) {
     }
 }
 
-std::string glslEs300(const std::string& text, const std::string& name) {
+namespace {
+
+std::string sourceName(const ShaderSource& source) {
+    return source.files.empty() ? "<source>" : source.files.front();
+}
+
+// `text` with its #version line replaced by ES's and `declarations` after it; the lines after
+// keep their numbers.
+std::string asGlslEs(const std::string& text, const std::string& name,
+                     const std::string& declarations) {
     const std::size_t end = text.find('\n');
     if (text.rfind("#version 330", 0) != 0 || end == std::string::npos) {
         throw ShaderError(name +
                           ":1: the browser build needs `#version 330 core` as the first line");
     }
     // ES has no default precision for floats in fragment shaders, nor for most sampler types.
-    static const char* const kPreamble =
+    static const char* const kPrecision =
         "#version 300 es\n"
         "precision highp float;\n"
         "precision highp int;\n"
@@ -362,9 +372,83 @@ std::string glslEs300(const std::string& text, const std::string& name) {
         "precision highp sampler2DShadow;\n"
         "precision highp sampler2DArray;\n"
         "precision highp isampler2D;\n"
-        "precision highp usampler2D;\n"
-        "#line 2 0";
-    return kPreamble + text.substr(end);
+        "precision highp usampler2D;\n";
+    return kPrecision + declarations + "#line 2 0" + text.substr(end);
+}
+
+// Every `from` in `text` replaced by `to`; whether there was one.
+bool replaceAll(std::string& text, const std::string& from, const std::string& to) {
+    bool found = false;
+    for (std::size_t at = text.find(from); at != std::string::npos;
+         at = text.find(from, at + to.size())) {
+        text.replace(at, from.size(), to);
+        found = true;
+    }
+    return found;
+}
+
+// Where the body of `void main()` (or `void main(void)`) opens in `text`: just past its brace.
+std::optional<std::size_t> mainBody(const std::string& text) {
+    const auto skipSpaces = [&](std::size_t at) {
+        while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at])) != 0) {
+            ++at;
+        }
+        return at;
+    };
+    const auto take = [&](std::size_t& at, const std::string& word) {
+        if (text.compare(at, word.size(), word) != 0) {
+            return false;
+        }
+        at += word.size();
+        return true;
+    };
+    for (std::size_t start = text.find("void"); start != std::string::npos;
+         start = text.find("void", start + 1)) {
+        std::size_t at = start + 4;
+        const std::size_t name = skipSpaces(at);
+        if (name == at || !take(at = name, "main")) {
+            continue;
+        }
+        at = skipSpaces(at);
+        if (!take(at, "(")) {
+            continue;
+        }
+        at = skipSpaces(at);
+        take(at, "void");
+        at = skipSpaces(at);
+        if (take(at, ")") && take(at = skipSpaces(at), "{")) {
+            return at;
+        }
+    }
+    return std::nullopt;
+}
+
+// Puts `statement` right after the opening brace of main(), on the same line.
+void prependToMain(std::string& text, const std::string& name, const std::string& statement) {
+    const std::optional<std::size_t> body = mainBody(text);
+    if (!body) {
+        throw ShaderError(name + ": no main() to clip in, for the browser build");
+    }
+    text.insert(*body, " " + statement);
+}
+
+}  // namespace
+
+GlslEsProgram glslEs300(const ShaderSource& vertex, const ShaderSource& fragment) {
+    std::string vertexText = vertex.text;
+    std::string fragmentText = fragment.text;
+    const std::string varying = kClipDistanceVarying;
+    const std::string onSwitch = kClipDistanceSwitch;
+    std::string vertexDeclarations;
+    std::string fragmentDeclarations;
+    if (replaceAll(vertexText, "gl_ClipDistance[0]", varying)) {
+        vertexDeclarations = "out float " + varying + ";\n";
+        fragmentDeclarations = "in float " + varying + ";\nuniform bool " + onSwitch + ";\n";
+        prependToMain(fragmentText, sourceName(fragment),
+                      "if (" + onSwitch + " && " + varying + " < 0.0) discard;");
+    }
+    return {asGlslEs(vertexText, sourceName(vertex), vertexDeclarations),
+            asGlslEs(fragmentText, sourceName(fragment), fragmentDeclarations)};
 }
 
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& files) {

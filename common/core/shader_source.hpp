@@ -53,13 +53,22 @@ ShaderSource shaderSourceFromText(const std::string& name, const std::string& te
 // empty defines.
 void addDefines(ShaderSource& source, const std::string& defines);
 
-// The same shader as GLSL ES 3.00, for WebGL2 (the browser build compiles every shader through
-// this): the first line, `#version 330 core`, becomes `#version 300 es` with a default
-// precision of highp for floats, ints and every sampler type, and a #line directive keeps the
-// file's line numbers. GLSL 3.30 that ES lacks (gl_ClipDistance, ...) is not rewritten: the
-// driver's error names it. Throws ShaderError, naming `name`, if the first line is not a
-// `#version 330` line.
-std::string glslEs300(const std::string& text, const std::string& name);
+// A program's two shaders as GLSL ES 3.00, for WebGL2 (the browser build compiles every program
+// through this). In each, the first line, `#version 330 core`, becomes `#version 300 es` with
+// a default precision of highp for floats, ints and every sampler type, and a #line directive
+// keeps the file's line numbers. ES has no clip distances: a vertex shader's
+// gl_ClipDistance[0] becomes the output `kClipDistanceVarying`, and the fragment shader
+// discards, first thing in main(), a fragment where it is negative while the uniform
+// `kClipDistanceSwitch` is on (common/gl/clip_distance.hpp). Other GLSL 3.30 that ES lacks is
+// left as it is: the driver's error names it. Throws ShaderError, naming the file, for a
+// shader whose first line is not `#version 330`, or a fragment shader without main().
+struct GlslEsProgram {
+    std::string vertex;
+    std::string fragment;
+};
+inline constexpr const char* kClipDistanceVarying = "waterClipDistance0";
+inline constexpr const char* kClipDistanceSwitch = "waterClipDistance0On";
+GlslEsProgram glslEs300(const ShaderSource& vertex, const ShaderSource& fragment);
 
 // Rewrites a driver's compile log so each "0:12(5): error ..." (Mesa), "0(12) : error ..."
 // (NVIDIA) or "ERROR: 0:12: ..." (AMD, Apple) line reads "path:12: error ...". Other lines

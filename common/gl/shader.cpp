@@ -1,6 +1,7 @@
 #include "common/gl/shader.hpp"
 
 #include "common/core/color_space.hpp"
+#include "common/gl/clip_distance.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -26,16 +27,11 @@ std::string infoLog(GLuint object, bool isProgram) {
     return log;
 }
 
-ShaderObject compile(GLenum stage, const ShaderSource& source) {
+// `text` is the source's own or, in the browser, its GLSL ES version.
+ShaderObject compile(GLenum stage, const ShaderSource& source, const std::string& text) {
     ShaderObject shader(glCreateShader(stage));
-#ifdef __EMSCRIPTEN__  // WebGL2 compiles GLSL ES 3.00 only
-    const std::string es =
-        glslEs300(source.text, source.files.empty() ? "<source>" : source.files.front());
-    const char* text = es.c_str();
-#else
-    const char* text = source.text.c_str();
-#endif
-    glShaderSource(shader.id(), 1, &text, nullptr);
+    const char* chars = text.c_str();
+    glShaderSource(shader.id(), 1, &chars, nullptr);
     glCompileShader(shader.id());
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
@@ -50,8 +46,14 @@ ShaderObject compile(GLenum stage, const ShaderSource& source) {
 }  // namespace
 
 Program Program::fromSources(const ShaderSource& vertex, const ShaderSource& fragment) {
-    const ShaderObject vs = compile(GL_VERTEX_SHADER, vertex);
-    const ShaderObject fs = compile(GL_FRAGMENT_SHADER, fragment);
+#ifdef __EMSCRIPTEN__  // WebGL2 compiles GLSL ES 3.00 only
+    const GlslEsProgram es = glslEs300(vertex, fragment);
+    const ShaderObject vs = compile(GL_VERTEX_SHADER, vertex, es.vertex);
+    const ShaderObject fs = compile(GL_FRAGMENT_SHADER, fragment, es.fragment);
+#else
+    const ShaderObject vs = compile(GL_VERTEX_SHADER, vertex, vertex.text);
+    const ShaderObject fs = compile(GL_FRAGMENT_SHADER, fragment, fragment.text);
+#endif
     Program program;
     program.program_ = ProgramObject(glCreateProgram());
     const GLuint id = program.program_.id();
@@ -85,6 +87,9 @@ Program Program::fromFiles(const std::string& vertexPath, const std::string& fra
 void Program::use() const {
     glUseProgram(program_.id());
     used_ = true;
+#ifdef __EMSCRIPTEN__
+    set(kClipDistanceSwitch, clipDistance0On());  // in WebGL2 the switch is a uniform
+#endif
 }
 
 std::vector<std::string> Program::activeUniforms() const {

@@ -11,7 +11,7 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$repo/build-web"
 site="$build/site"
 
-# The chapters that run in the browser so far (the others need what docs/web.md lists).
+# The chapters that run in the browser so far (web/README.md says what the others need).
 chapters=("$@")
 if [ ${#chapters[@]} -eq 0 ]; then
     chapters=(01 02)

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -220,4 +221,67 @@ TEST_CASE("an included complete shader loses its #version, not its line numbers"
     t.write("01_chapter/v.glsl", "#versionx 1\n");
     CHECK_THAT(shaderSourceFromText("x", "#include \"01_chapter/v.glsl\"\n", t.root.string()).text,
                Catch::Contains("\n#versionx 1\n"));
+}
+
+namespace {
+ShaderSource sourceOf(const std::string& name, const std::string& text) {
+    return ShaderSource{text, {name}};
+}
+std::size_t lineCount(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+}  // namespace
+
+TEST_CASE("GLSL ES 3.00 for the browser: the version line, precisions, line numbers kept",
+          "[shader]") {
+    const std::string body =
+        "in vec2 uv;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(uv, 0.0, 1.0); }\n";
+    const GlslEsProgram es = glslEs300(sourceOf("a.vert", "#version 330 core\nvoid main() {}\n"),
+                                       sourceOf("a.frag", "#version 330 core\n" + body));
+    CHECK(es.vertex.rfind("#version 300 es\n", 0) == 0);
+    CHECK(es.fragment.find("precision highp float;\n") != std::string::npos);
+    CHECK(es.fragment.find("precision highp sampler3D;\n") != std::string::npos);
+    // The file's second line follows `#line 2 0`, and the rest is the file's own text.
+    const std::string tail = "#line 2 0\n" + body;
+    CHECK(es.fragment.size() >= tail.size());
+    CHECK(es.fragment.compare(es.fragment.size() - tail.size(), tail.size(), tail) == 0);
+    CHECK(es.fragment.find("discard") == std::string::npos);  // no clip distance: no clipping
+}
+
+TEST_CASE("GLSL ES 3.00: gl_ClipDistance[0] becomes a varying, discarded on in main's first line",
+          "[shader]") {
+    const ShaderSource vertex = sourceOf(
+        "c.vert",
+        "#version 330 core\nuniform vec4 plane;\nvoid main() {\n"
+        "    gl_ClipDistance[0] = dot(plane, vec4(1.0));\n    gl_Position = vec4(0.0);\n}\n");
+    const ShaderSource fragment =
+        sourceOf("c.frag",
+                 "#version 330 core\nout vec4 fragColor;\nvoid main ( void )\n{\n"
+                 "    fragColor = vec4(1.0);\n}\n");
+    const GlslEsProgram es = glslEs300(vertex, fragment);
+    CHECK(es.vertex.find("gl_ClipDistance") == std::string::npos);
+    CHECK(es.vertex.find(std::string("out float ") + kClipDistanceVarying + ";\n#line 2 0\n") !=
+          std::string::npos);
+    CHECK(es.vertex.find(std::string("    ") + kClipDistanceVarying + " = dot(plane") !=
+          std::string::npos);
+    CHECK(es.fragment.find(std::string("in float ") + kClipDistanceVarying + ";\n") !=
+          std::string::npos);
+    CHECK(es.fragment.find(std::string("uniform bool ") + kClipDistanceSwitch + ";\n") !=
+          std::string::npos);
+    // The discard goes on the line of main's brace: the lines after it keep their numbers.
+    CHECK(es.fragment.find(std::string("{ if (") + kClipDistanceSwitch + " && " +
+                           kClipDistanceVarying + " < 0.0) discard;\n    fragColor") !=
+          std::string::npos);
+    const std::size_t fromLine2 = es.fragment.find("#line 2 0\n") + 10;
+    CHECK(lineCount(es.fragment.substr(fromLine2)) + 1 == lineCount(fragment.text));
+}
+
+TEST_CASE("GLSL ES 3.00: another #version, or no main() to clip in, names the file", "[shader]") {
+    const ShaderSource fine = sourceOf("f.frag", "#version 330 core\nvoid main() {}\n");
+    CHECK_THROWS_WITH(glslEs300(sourceOf("old.vert", "#version 120\nvoid main() {}\n"), fine),
+                      Catch::Contains("old.vert:1:"));
+    const ShaderSource clipping =
+        sourceOf("c.vert", "#version 330 core\nvoid main() { gl_ClipDistance[0] = 1.0; }\n");
+    CHECK_THROWS_WITH(glslEs300(clipping, sourceOf("nomain.frag", "#version 330 core\n")),
+                      Catch::Contains("nomain.frag"));
 }

@@ -70,11 +70,14 @@ function(water_web_chapter target number)
     target_link_options(${target} PRIVATE
         --preload-file ${WATER_SHADER_DIR}@${WATER_RUN_SHADER_DIR}
         -sALLOW_MEMORY_GROWTH=1
-        -sEXIT_RUNTIME=0)
+        -sEXIT_RUNTIME=0
+        -sEXPORTED_RUNTIME_METHODS=ccall)
     set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${shaders})
     set(WATER_PAGE_SCRIPT ${target}.js)
     set(WATER_PAGE_PROGRAM ${target})
     set(WATER_PAGE_TITLE "Chapter ${number}")
     configure_file(${PROJECT_SOURCE_DIR}/web/chapter.html.in
                    ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/ch${number}.html @ONLY)
+    configure_file(${PROJECT_SOURCE_DIR}/web/panel.js ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/panel.js
+                   COPYONLY)
 endfunction()

@@ -66,7 +66,7 @@ target_link_libraries(water_app PUBLIC water_gl PRIVATE water_window_platform wa
 target_compile_definitions(water_app PRIVATE WATER_SHADER_DIR="${WATER_RUN_SHADER_DIR}")
 if(EMSCRIPTEN)
     # The panel is the page's (HTML), not ImGui's.
-    target_sources(water_app PRIVATE app/ui_web.cpp)
+    target_sources(water_app PRIVATE app/ui_web.cpp app/web_panel.cpp)
 else()
     target_sources(water_app PRIVATE app/ui.cpp)
     # ImGui is public: chapters draw their own widgets and overlay labels with it.

@@ -40,6 +40,10 @@ GOLDEN = REPO / "tests" / "golden"
 WIDTH, HEIGHT, TIME = 320, 180, 2
 MAX_MEAN, MAX_BEYOND_SHARE, BEYOND = 0.5, 0.005, 16
 DEFAULT_CASES = ["01:front", "01:side", "01:top", "02:above", "02:below"]
+# One parameter moved through the page's panel (its control, as a hand would), against the
+# desktop chapter run with --set of the same: the picture must change as the desktop's does.
+PANEL_CASES = ["01:front:light.intensity=2.5", "02:above:water.tintStrength=1"]
+MIN_CHANGE = 2.0  # mean levels between the moved picture and the default one, at least
 
 
 def read_png(path):
@@ -139,6 +143,10 @@ def main():
     parser.add_argument("--gpu", choices=["mesa", "swiftshader"], default="mesa",
                         help="the rasteriser under Chromium's WebGL2 (see above)")
     parser.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
+    parser.add_argument("--panel", nargs="*", default=PANEL_CASES,
+                        help="NN:VIEW:NAME=VALUE, moved through the panel (default: %(default)s)")
+    parser.add_argument("--native", default=str(REPO / "build" / "bin"),
+                        help="the desktop chapters, which render the panel cases' references")
     args = parser.parse_args()
     out_dir = pathlib.Path(args.keep or tempfile.mkdtemp(prefix="web-check-"))
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -156,7 +164,7 @@ def main():
         reference = references[0]
         shot = out_dir / f"web_{reference.name}"
         url = (f"http://127.0.0.1:{server.server_port}/{page.name}"
-               f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}")
+               f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}&nopanel")
         console = screenshot(args.chromium, args.gpu, url, shot)
         mean, share = difference(shot, reference)
         ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and not console
@@ -166,8 +174,41 @@ def main():
               f"{len(console)} console messages; {shot} against {reference.relative_to(REPO)}")
         for line in console:
             print(f"    console: {line}")
+    for case in args.panel:
+        failed += not panel_case(case, args, server, out_dir)
     server.shutdown()
     return 1 if failed else 0
+
+
+def panel_case(case, args, server, out_dir):
+    """One parameter moved through the live panel (the page's ?try=), against the desktop's
+    --set of it, and against the picture before (it must have changed)."""
+    number, view, setting = case.split(":", 2)
+    page = SITE / f"ch{number}.html"
+    natives = sorted(pathlib.Path(args.native).glob(f"ch{number}_*"))
+    references = sorted(GOLDEN.glob(f"{number}_*_{view}.png"))
+    if not page.exists() or len(natives) != 1 or len(references) != 1:
+        print(f"{case}: FAILED: needs {page.name}, one desktop chapter {number} in "
+              f"{args.native} and one golden image of view '{view}'")
+        return False
+    tag = f"{number}_{view}_{setting.replace('=', '_')}"
+    native, shot = out_dir / f"native_{tag}.png", out_dir / f"web_{tag}.png"
+    subprocess.run(["xvfb-run", "-a", str(natives[0]), "--headless", "--size",
+                    f"{WIDTH}x{HEIGHT}", "--time", str(TIME), "--view", view, "--set", setting,
+                    "--screenshot", str(native)], check=True, capture_output=True, timeout=120)
+    url = (f"http://127.0.0.1:{server.server_port}/{page.name}"
+           f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}&nopanel&try={setting}")
+    console = screenshot(args.chromium, args.gpu, url, shot)
+    mean, share = difference(shot, native)
+    moved, _ = difference(shot, references[0])
+    ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and moved >= MIN_CHANGE and not console
+    print(f"{case}: {'ok' if ok else 'FAILED'}: through the panel against the desktop's --set: "
+          f"mean {mean:.3f} levels, {100 * share:.2f}% beyond {BEYOND}; changed from the default "
+          f"by a mean of {moved:.2f} levels (at least {MIN_CHANGE}); {len(console)} console "
+          f"messages")
+    for line in console:
+        print(f"    console: {line}")
+    return ok
 
 
 if __name__ == "__main__":

@@ -99,6 +99,7 @@ const WaterPanel = (() => {
             input.type = "range";
             if (param.powerOfTwo) {
                 // The slider moves over the exponents: every stop is a power of two.
+                input.dataset.powerOfTwo = "1";
                 input.min = Math.log2(param.min);
                 input.max = Math.log2(param.max);
                 input.step = 1;
@@ -197,5 +198,31 @@ const WaterPanel = (() => {
         return panel;
     }
 
-    return {build, valueText, addressWith, colorToHex, hexToColor};
+    // Moves the control of `name` to `text` (as --set would take it) and fires the event a hand
+    // would: what the browser tests do to the live panel. False if there is no such control.
+    function move(container, name, text) {
+        const input = container.querySelector(`[data-param="${name}"]`);
+        if (input === null) {
+            return false;
+        }
+        if (input.type === "checkbox") {
+            input.checked = ["on", "true", "1"].includes(text);
+            input.dispatchEvent(new Event("change"));
+        } else if (input.type === "color") {
+            input.value = colorToHex(text.split(",").map(Number));
+            input.dispatchEvent(new Event("input"));
+        } else if (input.tagName === "SELECT") {
+            input.value = text;
+            input.dispatchEvent(new Event("change"));
+        } else if (input.dataset.powerOfTwo) {
+            input.value = Math.log2(Number(text));  // a power of two's slider is its exponent
+            input.dispatchEvent(new Event("change"));
+        } else {
+            input.value = text;
+            input.dispatchEvent(new Event("input"));
+        }
+        return true;
+    }
+
+    return {build, move, valueText, addressWith, colorToHex, hexToColor};
 })();

@@ -11,6 +11,8 @@
 #include "common/gl/frame_limits.hpp"
 
 #ifdef __EMSCRIPTEN__
+#include "common/app/web_panel.hpp"
+
 #include <emscripten/emscripten.h>
 #endif
 
@@ -87,6 +89,7 @@ void browserFrame(void* data) {
     }
     if (!more) {
         emscripten_cancel_main_loop();
+        attachWebPanel(nullptr, nullptr, nullptr);
         std::cout << run->program << ": done, exit status " << run->session->exitStatus() << "\n";
         delete run;
     }
@@ -100,6 +103,7 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     }
 #ifdef __EMSCRIPTEN__
     run->session->start();
+    attachWebPanel(&*run->session, &run->info, &run->params);
     emscripten_set_main_loop_arg(browserFrame, run.release(), 0, false);
     return 0;
 #else

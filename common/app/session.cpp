@@ -53,6 +53,43 @@ int Session::run() {
 }
 
 // GL debug output, the input callbacks, the chapter's own resources, the headless target.
+std::string Session::setParam(const std::string& name, const std::string& text) {
+    const Param* param = params_.find(name);
+    if (param == nullptr) {
+        return "unknown parameter '" + name + "' (--list-params lists them)";
+    }
+    const ParamValue before = param->value();
+    try {
+        params_.set(name, text);
+        compare_.check(params_);  // compare=on needs the chapter's lesson-off settings
+    } catch (const std::exception& error) {
+        params_.restore(name, before);
+        return error.what();
+    }
+    return "";
+}
+
+bool Session::setView(const std::string& name) {
+    for (const CameraView& view : info_.views) {
+        if (view.name == name) {
+            view_ = view;
+            camera_.setView(view_);
+            return true;
+        }
+    }
+    return false;
+}
+
+void Session::setPaused(bool paused) {
+    if (clock_.paused() != paused) {
+        clock_.togglePause();
+    }
+}
+
+void Session::setTime(double seconds) {
+    clock_.setTime(seconds);
+}
+
 void Session::start() {
     enableDebugOutput(diagnostics_);
     cameraInput_.attach(window_.handle());
@@ -62,7 +99,8 @@ void Session::start() {
 
     // Every frame is drawn offscreen (common/app/frame_target.hpp); a window's is copied to it.
     frameTarget_.emplace(frameSettings_, shaders_);
-    camera_.setView(plan_.startView);
+    view_ = plan_.startView;
+    camera_.setView(view_);
     if (plan_.benchmark) {
         int width = options_.width;
         int height = options_.height;
@@ -162,8 +200,8 @@ void Session::handleInput() {
 }
 
 void Session::placeCamera(Frame& frame) {
-    if (plan_.startView.path) {  // a view that moves with the clock
-        camera_.setView(plan_.startView.path(frame.time));
+    if (view_.path) {  // a view that moves with the clock
+        camera_.setView(view_.path(frame.time));
     }
     frame.camera = &camera_;
     frame.view = camera_.viewMatrix();

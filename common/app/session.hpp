@@ -48,6 +48,14 @@ class Session {
     bool step();
     int exitStatus() const { return exitStatus_; }
 
+    // What a page's own panel changes (the browser's, web/panel.js), as the window's panel and
+    // keys would: a parameter as --set takes it (returns "" or why not), one of the chapter's
+    // views by name (false if it has none of that name), the clock paused or moved.
+    std::string setParam(const std::string& name, const std::string& text);
+    bool setView(const std::string& name);
+    void setPaused(bool paused);
+    void setTime(double seconds);
+
   private:
     LoopStep waitForFrame() const;
     void chooseTarget(Frame& frame);
@@ -78,6 +86,7 @@ class Session {
     SplitRender splitRender_;
     std::optional<FrameTarget> frameTarget_;
     Camera camera_;
+    CameraView view_;  // the view chosen (--view, or a page's panel): a moving one is followed
     GpuTimer timer_;
     CameraInput cameraInput_;
     WindowKeys keys_;

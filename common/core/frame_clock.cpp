@@ -61,6 +61,14 @@ void FrameClock::step() {
     }
 }
 
+void FrameClock::setTime(double seconds) {
+    if (mode_ == Mode::Fixed) {
+        fixedTime_ = seconds;
+    } else if (mode_ == Mode::Real) {
+        time_ = seconds;
+    }
+}
+
 double ScaledClock::at(double clock, double speed) {
     if (!started_) {
         started_ = true;

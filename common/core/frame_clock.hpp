@@ -40,6 +40,9 @@ class FrameClock {
     // one kStep at the next tick. Both do nothing in the other modes.
     void togglePause();
     void step();
+    // Moves the animation clock to `seconds` (a page's time slider): the fixed time in Fixed
+    // mode, the running clock in Real mode. Does nothing in Stepped mode.
+    void setTime(double seconds);
     bool paused() const { return paused_; }
     Mode mode() const { return mode_; }
 

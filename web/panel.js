@@ -162,7 +162,8 @@ const WaterPanel = (() => {
             panel.appendChild(control(pause, (value) => chapter.pause(value)));
         }
         if (chapter.time) {
-            const time = {name: "time", type: "float", value: 0, min: 0, max: 60,
+            const start = Number(new URLSearchParams(window.location.search).get("time")) || 0;
+            const time = {name: "time", type: "float", value: Math.min(start, 60), min: 0, max: 60,
                           meaning: "the chapter's clock, in seconds (moves it there)"};
             panel.appendChild(control(time, (value) => chapter.time(value)));
         }

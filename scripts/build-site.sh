@@ -27,6 +27,19 @@ if ! have_site_deps; then
     bash "$repo/scripts/install-deps.sh" "${site_packages[@]}"
 fi
 
+# The chapters in the browser, each at the top of its page (scripts/build-web.sh; WEB=0 leaves
+# them out, and a machine without emscripten builds the pages alone, saying so).
+live_dir=""
+if [ "${WEB:-1}" != 0 ]; then
+    if command -v emcc >/dev/null 2>&1; then
+        bash "$repo/scripts/build-web.sh" >/dev/null
+        live_dir="$repo/build-web/site"
+    else
+        echo "build-site.sh: no emcc (package emscripten): the pages without their live" \
+            "chapters" >&2
+    fi
+fi
+
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 # mkdocs empties the folder first: never the repository, a folder holding it, or docs/.
@@ -41,7 +54,7 @@ trap 'rm -f "$log"' EXIT
 # Debian's Jinja2 warns of its own deprecated escapes while it reads Material's templates;
 # mkdocs reports each problem of the site itself as a WARNING, which fails the build.
 status=0
-(cd "$repo" && PYTHONWARNINGS=ignore::DeprecationWarning KATEX_DIR="$katex_dir" \
+(cd "$repo" && PYTHONWARNINGS=ignore::DeprecationWarning KATEX_DIR="$katex_dir" LIVE_DIR="$live_dir" \
     "$site_python" -m mkdocs build --strict --clean --config-file mkdocs.yml \
     --site-dir "$out") >"$log" 2>&1 || status=$?
 if [ "$status" -ne 0 ] || grep -q "WARNING" "$log"; then

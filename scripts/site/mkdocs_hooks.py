@@ -8,6 +8,11 @@ and the site's own copy of KaTeX.
   ../README.md) has no page on the site: it becomes the file's repository path as code.
 - A list nested under an item the way GitHub reads it (indented to the item's text: 2 spaces
   under "- ", 3 under "1. ") is indented by 4 spaces a level, as Python-Markdown needs.
+- Each chapter's page opens with the chapter itself, running in the browser (an iframe of
+  live/chNN.html, with a link that opens it full-window), when the browser build has it:
+  scripts/build-site.sh builds it (scripts/build-web.sh) and names its folder in LIVE_DIR;
+  the hooks copy that folder into the site as live/. A chapter not built for the browser gets
+  a line that says so instead.
 - KaTeX (Debian's libjs-katex, under /usr/share/javascript/katex, or KATEX_DIR) and the small
   script that calls it are copied into the site, under assets/katex/: nothing is loaded from
   another host.
@@ -28,6 +33,18 @@ KATEX_FILES = {
     "auto-render.js": ["contrib/auto-render.min.js", "contrib/auto-render.js"],
 }
 AFTER_CHAPTERS = ["glossary.md", "performance.md", "adding_a_chapter.md"]
+LIVE_DIR = os.environ.get("LIVE_DIR", "")
+# The live chapter's picture in the page: small enough for the text column; the panel below it.
+LIVE_QUERY = "size=640x360"
+LIVE_BLOCK = """<div class="live-chapter" markdown="0">
+<iframe src="../live/ch{nn}.html?{query}" title="chapter {nn}, running" width="100%"
+ height="420" loading="lazy"></iframe>
+<p><a href="../live/ch{nn}.html" target="_blank">Open chapter {nn} full-window</a>: the
+picture, with every parameter of the chapter beside it.</p>
+</div>
+"""
+LIVE_MISSING = ("*This chapter does not run in the browser of this build (scripts/build-web.sh"
+                " builds the browser's chapters): run it from the command line.*\n")
 
 _CHAPTER = re.compile(r"^(\d\d)_\w+\.md$")
 # [text](target) or [text](target "title"), not an image: ![alt](...) keeps its target.
@@ -128,7 +145,20 @@ def on_page_markdown(markdown, page, config, **kwargs):
             continue
         text.append(_LINK.sub(rewrite, line))
     out += _nest_lists(text)
+    chapter = _CHAPTER.match(os.path.basename(page.file.src_path))
+    if chapter:
+        out = _with_live_chapter(out, chapter.group(1))
     return "\n".join(out)
+
+
+def _with_live_chapter(lines, nn):
+    """The page's lines with its live chapter (or the note that it has none) after the title."""
+    live = LIVE_DIR and os.path.isfile(os.path.join(LIVE_DIR, "ch%s.html" % nn))
+    block = LIVE_BLOCK.format(nn=nn, query=LIVE_QUERY) if live else LIVE_MISSING
+    for i, line in enumerate(lines):
+        if line.startswith("# "):
+            return lines[:i + 1] + ["", block] + lines[i + 1:]
+    return [block, ""] + lines
 
 
 def on_post_build(config, **kwargs):
@@ -145,3 +175,8 @@ def on_post_build(config, **kwargs):
         shutil.copyfile(found[0], os.path.join(dest, name))
     shutil.copytree(os.path.join(KATEX_DIR, "fonts"), os.path.join(dest, "fonts"))
     shutil.copyfile(os.path.join(HERE, "katex-init.js"), os.path.join(dest, "katex-init.js"))
+    live = os.path.join(config["site_dir"], "live")
+    if os.path.isdir(live):
+        shutil.rmtree(live)
+    if LIVE_DIR and os.path.isdir(LIVE_DIR):
+        shutil.copytree(LIVE_DIR, live)

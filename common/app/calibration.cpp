@@ -1,5 +1,7 @@
 #include "common/app/calibration.hpp"
 
+#include "common/gl/gpu_timer.hpp"
+
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -33,7 +35,7 @@ CalibrationPass::CalibrationPass(ShaderLibrary& shaders, int width, int height)
 }
 
 double CalibrationPass::measure() const {
-    glFinish();
+    finishGpu();
     const auto start = std::chrono::steady_clock::now();
     target_.bind();
     glDisable(GL_DEPTH_TEST);
@@ -42,7 +44,7 @@ double CalibrationPass::measure() const {
     program_->set("surfaceTexture", 0);
     triangle_.draw();
     glEnable(GL_DEPTH_TEST);
-    glFinish();
+    finishGpu();
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();
 }

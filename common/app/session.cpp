@@ -107,7 +107,13 @@ void Session::start() {
         if (!plan_.headless) {
             window_.framebufferSize(width, height);
         }
-        calibration_.emplace(shaders_, std::max(width, 1), std::max(height, 1));
+        if (width <= 0 || height <= 0) {  // a browser's canvas may not have its size yet
+            width = options_.width;
+            height = options_.height;
+        }
+        calibration_.emplace(shaders_, width, height);
+        benchmarkWidth_ = width;
+        benchmarkHeight_ = height;
     }
     showUi_ = !plan_.headless || options_.ui;
     startClock_ = glfwGetTime();
@@ -292,7 +298,7 @@ void Session::finishFrame(const Frame& frame, std::chrono::steady_clock::time_po
                   << frame.width << "x" << frame.height << ")\n";
     }
     if (plan_.benchmark) {
-        glFinish();
+        finishGpu();
         timer_.collect(true);
     }
     if (!plan_.headless) {
@@ -340,10 +346,9 @@ void Session::report() const {
     if (!plan_.benchmark) {
         return;
     }
-    printBenchmark(
-        BenchmarkSamples{info_.id, options_.benchmarkFrames, plan_.headless ? options_.width : 0,
-                         plan_.headless ? options_.height : 0, frameTimes_, calibrationTimes_},
-        timer_);
+    printBenchmark(BenchmarkSamples{info_.id, options_.benchmarkFrames, benchmarkWidth_,
+                                    benchmarkHeight_, frameTimes_, calibrationTimes_},
+                   timer_);
 }
 
 }  // namespace water

@@ -98,6 +98,8 @@ class Session {
     double smoothedFrameMs_ = 0.0;
     std::vector<double> frameTimes_;
     std::optional<CalibrationPass> calibration_;
+    int benchmarkWidth_ = 0;  // the calibration pass's size, the frame's at the start
+    int benchmarkHeight_ = 0;
     std::vector<double> calibrationTimes_;
     UniformCheck uniformCheck_;
     std::vector<std::string> uniformWarnings_;

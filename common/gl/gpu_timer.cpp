@@ -4,13 +4,22 @@
 
 namespace water {
 
+void finishGpu() {
+#ifdef __EMSCRIPTEN__
+    GLubyte pixel[4];
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+#else
+    glFinish();
+#endif
+}
+
 GpuTimer::Scope::Scope(GpuTimer& timer, const std::string& pass)
     : timer_(timer), pass_(timer.passIndex(pass)) {
     if (timer_.active_) {
         throw std::logic_error("GPU timer scopes must not nest (pass " + pass + ")");
     }
     if (timer_.finishEachPass_) {
-        glFinish();  // what came before is not this pass's cost
+        finishGpu();  // what came before is not this pass's cost
         start_ = std::chrono::steady_clock::now();
     }
 #ifndef __EMSCRIPTEN__  // WebGL2 has no GL_TIME_ELAPSED (only an extension, often refused)
@@ -33,7 +42,7 @@ GpuTimer::Scope::~Scope() {
 #endif
     timer_.active_ = false;
     if (timer_.finishEachPass_) {
-        glFinish();
+        finishGpu();
         const std::chrono::duration<double, std::milli> elapsed =
             std::chrono::steady_clock::now() - start_;
         timer_.passes_[pass_].finishedMilliseconds.push_back(elapsed.count());

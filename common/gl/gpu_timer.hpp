@@ -17,6 +17,12 @@
 
 namespace water {
 
+// Waits until the GPU has carried out every command given so far: glFinish on the desktop. In
+// the browser finish() returns at once (WebGL runs the commands in another process), so there
+// a one-pixel read of the bound framebuffer stands in: it cannot return before that picture is
+// drawn.
+void finishGpu();
+
 class GpuTimer {
   public:
     // Measures the GPU time between construction and destruction of the scope. Passes are

@@ -132,6 +132,22 @@ for run in $(seq 1 "$runs"); do
     done
 done
 
+# The chapters in the browser, where they are built (scripts/build-web.sh) and Chromium is
+# installed: the same --benchmark output, from each page with ?benchmark=N.
+web_site="$repo/build-web/site"
+if [ -d "$web_site" ] && command -v chromium >/dev/null 2>&1; then
+    web_chapters=()
+    for page in "$web_site"/ch[0-9][0-9].html; do
+        [ -e "$page" ] && web_chapters+=("$(basename "$page" .html | cut -c3-4)")
+    done
+    echo
+    echo "== in the browser: ?benchmark=$frames&size=$size, chapters ${web_chapters[*]}"
+    for run in $(seq 1 "$runs"); do
+        "$page_python" "$repo/scripts/web-benchmark.py" --frames "$frames" --size "$size" \
+            --results "$partial" --run "$run" "${web_chapters[@]}" | grep -E "^==|^frame time"
+    done
+fi
+
 echo
 echo "== noise volume and wave volume"
 for bench in bench_noise bench_waves; do

@@ -94,6 +94,11 @@ CALIBRATION = re.compile(r"^calibration: 1\.00 U = " + NUMBER + r" ms \(min " + 
 HEADER = re.compile(r"^benchmark: ([^,]+), (\d+) frames at (\d+)x(\d+), (.*)$")
 
 
+# scripts/web-benchmark.py's --gpu, as the page names it.
+WEB_BACKENDS = {"mesa": "OpenGL, that is Mesa's llvmpipe (the desktop's rasteriser)",
+                "swiftshader": "SwiftShader, Chromium's own CPU rasteriser"}
+
+
 def parse_benchmark(lines, where="--benchmark output"):
     """One chapter's --benchmark output (common/app/app.cpp, printBenchmark) as a dict:
     gl, unit_ms (the calibration pass's median), unit_min_ms, unit_max_ms, passes (name -> the
@@ -144,7 +149,7 @@ def label_of(exe, variant):
 def read_results(text):
     """The results file as a dict: machine, startup (exe -> fields), frames (label -> dict with
     exe, variant, args, runs), benches (name -> dict)."""
-    results = {"machine": {}, "startup": {}, "frames": {}, "benches": {}}
+    results = {"machine": {}, "startup": {}, "frames": {}, "benches": {}, "web": {}}
     for kind, head, body in blocks(text):
         if kind in ("machine", "end"):  # "end": the load average after the measurements
             for line in body:
@@ -165,6 +170,11 @@ def read_results(text):
             entry["runs"].append(parse_benchmark(body, f"{exe} {variant} run {head.get('run')}"))
         elif kind == "bench":
             results["benches"][head.get("name", "?")] = parse_bench(body)
+        elif kind == "web":  # scripts/web-benchmark.py: the same output, from the browser
+            exe = head.get("exe", "?")
+            entry = results["web"].setdefault(exe, {"backend": head.get("backend", "?"),
+                                                    "runs": []})
+            entry["runs"].append(parse_benchmark(body, f"{exe} in the browser"))
     if not results["frames"]:
         raise ResultsError("no frame measurements in the results")
     return results
@@ -413,6 +423,45 @@ def frame_section(results, summary, repo):
     return out
 
 
+def web_section(results, summary, repo):
+    """The chapters in the browser (scripts/web-benchmark.py) beside the desktop's figures."""
+    web = results["web"]
+    if not web:
+        return []
+    backend = next(iter(web.values()))["backend"]
+    out = ["## In the browser", ""]
+    out.append(
+        "The same chapters built for WebGL2 (`scripts/build-web.sh`) and run in headless Chromium "
+        "with `?benchmark=N` (`scripts/web-benchmark.py`, on the real clock), which prints what "
+        "`--benchmark` prints, the calibration pass included, measured in the browser. Chromium "
+        f"draws WebGL2 through ANGLE, here on {WEB_BACKENDS.get(backend, backend)}. The browser "
+        "has no timer queries, and its finish() returns before the GPU is done, so each pass is "
+        "timed to a one-pixel read, which waits for it.")
+    out.append("")
+    rows = []
+    for exe, entry in sorted(web.items()):
+        frame_ms = statistics.median(r["frame_ms"] for r in entry["runs"])
+        unit_ms = statistics.median(r["unit_ms"] for r in entry["runs"])
+        frame_u = statistics.median(r["frame_ms"] / r["unit_ms"] for r in entry["runs"])
+        desktop = summary.get(label_of(exe, "default"))
+        rows.append([
+            chapter_cell(exe, "default", "", repo), f"{frame_ms:.1f}", f"{frame_u:.2f}",
+            f"{unit_ms:.2f}", f"{desktop['frame_u']:.2f}" if desktop else "—",
+            f"{frame_u / desktop['frame_u']:.2f}" if desktop else "—"])
+    out.append(table(["chapter", "frame, ms", "frame, U", "1 U, ms", "desktop, U",
+                      "browser ÷ desktop"], rows))
+    out.append("")
+    out.append(
+        "Both columns are in their own run's unit, so the ratio says what the browser adds to a "
+        "frame beyond what the same pixels cost there: the page's own copy of each frame to the "
+        "canvas (WebGL2 cannot encode the canvas to sRGB, so the frame is copied by a draw that "
+        "encodes it), the compositor, and ANGLE's translation of each call. On a machine with a "
+        "GPU the unit shrinks by one or two orders of magnitude and the browser's share of a "
+        "frame, mostly CPU work per call, weighs more in U, though far less in milliseconds.")
+    out.append("")
+    return out
+
+
 def startup_section(results, repo):
     startup = results["startup"]
     out = ["## Start-up and memory", ""]
@@ -601,6 +650,7 @@ def page(results, summary, repo):
     lines += machine_section(results, summary)
     lines += frame_section(results, summary, repo)
     lines.append("")
+    lines += web_section(results, summary, repo)
     lines += startup_section(results, repo)
     lines += bench_section(results)
     lines += design_section()

@@ -135,6 +135,9 @@ def main():
     parser.add_argument("--gpu", choices=sorted(BACKENDS), default="mesa")
     parser.add_argument("--timeout", type=float, default=300, help="seconds a chapter may take")
     parser.add_argument("--out", help="write every chapter's lines here")
+    parser.add_argument("--results", help="append each chapter's lines to this file as a block "
+                        "'### web exe=... backend=... run=N' (scripts/benchmark.sh's results)")
+    parser.add_argument("--run", type=int, default=1, help="the run's number in --results")
     parser.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     args = parser.parse_args()
     server = web_check.serve(web_check.SITE)
@@ -146,6 +149,11 @@ def main():
         done = any(line.startswith("frame time:") for line in lines)
         failed += not done
         report += [f"== ch{number}"] + lines
+        if args.results and done:
+            exe = next(SITE.glob(f"ch{number}_*.js")).stem
+            with open(args.results, "a") as results:
+                results.write(f"### web exe={exe} backend={args.gpu} run={args.run}\n")
+                results.write("\n".join(lines) + "\n")
         print(f"== ch{number} ({args.gpu}{'' if done else ': no frame time printed'})")
         print("\n".join(lines))
     server.shutdown()

@@ -62,6 +62,11 @@ def check_hand_made():
         "ratio_min=1.10 ratio_max=1.30 cpu_ms=300.0 max_rss_kib=100000 max_rss_mb=102.4",
         "startup ch03_noise runs=3 median_ms=1200.0 ratio_to_ch01=1.60 "
         "ratio_min=1.50 ratio_max=1.70 cpu_ms=900.0 max_rss_kib=200000 max_rss_mb=204.8",
+        # The browser's run of chapter 02 (scripts/web-benchmark.py): 90 ms at 15 ms = 6.0 U,
+        # 2.4 times the desktop's 2.5 U.
+        benchmark_block("ch02_reflection_refraction", 1, 15, [("scene", 30)], 90).replace(
+            "### frame exe=ch02_reflection_refraction variant=default run=1 args=",
+            "### web exe=ch02_reflection_refraction backend=mesa run=1"),
         "### bench name=bench_noise",
         "max |fast - ref|: 1.79e-07",
         "speedup: 49.0x (reference 2.940 s, fast 60.00 ms, 256^3, zoom 32)",
@@ -100,6 +105,11 @@ def check_hand_made():
             faults.append(f"the page does not mark {what} ({marked})")
     if "**2.50**" in text or "**400**" in text or "**102**" in text:
         faults.append("the page marks a figure of chapter 02 that meets its target")
+    expect("02 in the browser, runs", len(results["web"]["ch02_reflection_refraction"]["runs"]),
+           1)
+    if "| 90.0 | 6.00 | 15.00 | 2.50 | 2.40 |" not in text:
+        faults.append("the page's browser table does not give 02 as 90.0 ms, 6.00 U, 1 U = "
+                      "15.00 ms, desktop 2.50 U, 2.40 times")
     if "| Test CPU |" not in text:
         faults.append("the page does not name the machine's CPU")
 

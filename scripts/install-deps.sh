@@ -15,7 +15,7 @@ packages=(
     xvfb xauth                              # a virtual display for headless runs
     mkdocs mkdocs-material python3-pymdownx # the course site (scripts/build-site.sh) and
     libjs-katex                             # its formulas, KaTeX served from the site
-    chromium                                # the browser tests (headless)
+    emscripten chromium                     # the chapters in the browser, and its tests
 )
 if [ $# -gt 0 ]; then
     packages=("$@")

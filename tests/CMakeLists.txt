@@ -646,6 +646,7 @@ set_tests_properties("docs: the drawn figures are what tools/docs_figures draws"
 add_test(NAME "docs: the course site builds with mkdocs --strict"
     COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/build-site.sh
         -DCHAPTERS=${PROJECT_SOURCE_DIR}/chapters -DWORK=${CMAKE_CURRENT_BINARY_DIR}/site
+        -DWEB_SITE=${PROJECT_SOURCE_DIR}/build-web/site
         -P ${CMAKE_CURRENT_SOURCE_DIR}/site_test.cmake)
 set_tests_properties("docs: the course site builds with mkdocs --strict" PROPERTIES LABELS cli)
 
@@ -658,6 +659,16 @@ foreach(chapter IN LISTS water_chapters)
             $<TARGET_FILE:ch${chapter}> ${PROJECT_SOURCE_DIR})
     set_tests_properties("web: the panel of ${chapter}" PROPERTIES LABELS web TIMEOUT 120)
 endforeach()
+
+# The chapters in the browser (scripts/build-web.sh, which scripts/test.sh runs first): each
+# golden view rendered by the page in headless Chromium against the desktop's golden image, and
+# one parameter moved through each page's panel against the desktop's --set of it
+# (scripts/web-check.py says what it compares and within what).
+add_test(NAME "web: the chapters in the browser, against the desktop"
+    COMMAND ${WATER_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/web-check.py
+        --native $<TARGET_FILE_DIR:ch01_ads_lighting>)
+set_tests_properties("web: the chapters in the browser, against the desktop"
+    PROPERTIES LABELS web TIMEOUT 1200)
 
 # The costs page (scripts/benchmark.sh makes it; these never measure): it has numbers for
 # every chapter there is and embeds its plots; and the script that writes it reads what

@@ -2,7 +2,7 @@
 # with a page for every chapter there is, the formulas left for KaTeX in arithmatex's spans,
 # and KaTeX itself in the site: every script and style sheet comes from the site, none from
 # another host.
-# -DSCRIPT=scripts/build-site.sh -DCHAPTERS=chapters -DWORK=folder
+# -DSCRIPT=scripts/build-site.sh -DCHAPTERS=chapters -DWORK=folder -DWEB_SITE=build-web/site
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env SKIP_DEPS=1 bash "${SCRIPT}" "${WORK}"
@@ -50,6 +50,24 @@ foreach(file katex.min.js katex.min.css auto-render.js katex-init.js
         fonts/KaTeX_Main-Regular.woff2 fonts/KaTeX_Math-Italic.woff2)
     if(NOT EXISTS "${WORK}/assets/katex/${file}")
         message(FATAL_ERROR "the site has no assets/katex/${file}")
+    endif()
+endforeach()
+# Each chapter's page opens with the chapter itself, where the browser build has it
+# (build-web/site/chNN.html: scripts/build-site.sh builds it when emcc is there), else says
+# it does not run there.
+foreach(chapter IN LISTS chapters)
+    string(SUBSTRING "${chapter}" 0 2 nn)
+    file(READ "${WORK}/${chapter}/index.html" page)
+    if(EXISTS "${WEB_SITE}/ch${nn}.html")
+        string(FIND "${page}" "<iframe src=\"../live/ch${nn}.html?" at)
+        if(at EQUAL -1 OR NOT EXISTS "${WORK}/live/ch${nn}.html")
+            message(FATAL_ERROR "${chapter}'s page does not open with live/ch${nn}.html")
+        endif()
+    else()
+        string(FIND "${page}" "does not run in the browser of this build" at)
+        if(at EQUAL -1)
+            message(FATAL_ERROR "${chapter}'s page neither runs it nor says it does not")
+        endif()
     endif()
 endforeach()
 file(GLOB_RECURSE html "${WORK}/*.html")

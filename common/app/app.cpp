@@ -80,14 +80,16 @@ std::optional<int> prepare(ChapterRun& run, int argc, char** argv) {
 void browserFrame(void* data) {
     auto* run = static_cast<ChapterRun*>(data);
     bool more = false;
+    int status = 1;  // unless the session ends of itself
     try {
         more = run->session->step();
+        status = run->session->exitStatus();
     } catch (const std::exception& error) {
         std::cerr << run->program << ": " << error.what() << "\n";
     }
     if (!more) {
         emscripten_cancel_main_loop();
-        std::cout << run->program << ": done, exit status " << run->session->exitStatus() << "\n";
+        std::cout << run->program << ": done, exit status " << status << "\n";
         delete run;
     }
 }

@@ -28,7 +28,7 @@ Session::Session(std::string program, Chapter& chapter, const ChapterInfo& info,
       window_(window),
       diagnostics_(diagnostics),
       shaders_(plan.shaderRoot, plan.chapterShaders),
-      ui_(window.handle()),
+      ui_(window.handle(), shaders_),
       clock_(FrameClock::fromOptions(options_.fixedTime, plan.headless || plan.benchmark)),
       splitRender_(chapter, info, params, compare) {}
 

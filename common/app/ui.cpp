@@ -12,7 +12,8 @@
 
 namespace water {
 
-UiLayer::UiLayer(GLFWwindow* window) {
+UiLayer::UiLayer(GLFWwindow* window, ShaderLibrary& shaders) {
+    (void)shaders;  // ImGui has its own
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();

@@ -1,6 +1,7 @@
 // The Dear ImGui layer and the panel every chapter shows: title, summary, docs page,
 // parameters (made from the chapter's declaration), per-pass GPU times and FPS. F1 hides it.
-// Desktop: common/app/ui.cpp. Browser: common/app/ui_web.cpp (no ImGui there).
+// Desktop: common/app/ui.cpp. Browser: common/app/ui_web.cpp (no ImGui there: labels in a
+// bitmap font, no panel).
 #pragma once
 
 #include "common/core/params.hpp"
@@ -14,6 +15,8 @@
 struct GLFWwindow;
 
 namespace water {
+
+class ShaderLibrary;
 
 struct PanelInfo {
     std::string title;
@@ -33,7 +36,8 @@ struct PanelInfo {
 
 class UiLayer {
   public:
-    explicit UiLayer(GLFWwindow* window);
+    // `shaders`: the browser build draws the labels with a program of its own from them.
+    UiLayer(GLFWwindow* window, ShaderLibrary& shaders);
     ~UiLayer();
     UiLayer(const UiLayer&) = delete;
     UiLayer& operator=(const UiLayer&) = delete;

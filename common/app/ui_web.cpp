@@ -1,35 +1,175 @@
 // The UI layer of the browser build. There is no ImGui to draw with: the panel is the page's
-// (HTML, made from the parameter registry), and nothing is drawn over the image yet. The
-// labels and plots that some chapters draw over it (and compare mode's) stop the run with a
-// message naming what is missing, rather than leave a picture without them.
+// (HTML, made from the parameter registry; to come), and the labels over the image are drawn
+// here with the 5x7 bitmap font (common/core/bitmap_font.hpp) at twice its size: white on a
+// dark box, as ImGui draws them on the desktop, in another font. The plots over the image
+// (chapter 04) stop the run with a message naming what is missing.
 #include "common/app/ui.hpp"
 
+#include "common/core/bitmap_font.hpp"
+#include "common/core/image.hpp"
+#include "common/gl/gl_objects.hpp"
+#include "common/gl/mesh.hpp"
+#include "common/gl/shader.hpp"
+
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 namespace water {
 namespace {
 
-[[noreturn]] void notInTheBrowser(const std::string& what) {
-    throw std::logic_error(what + " over the image is not drawn in the browser build yet");
+constexpr int kScale = 2;  // 10x14 glyphs: about ImGui's 13-pixel font
+constexpr std::uint8_t kBoxAlpha = 170;
+
+struct Label {
+    int x = 0;
+    int y = 0;
+    std::string text;
+    int clipLeft = 0;
+    int clipRight = 0;
+};
+
+// The labels of one frame, drawn over it in endFrame(): rasterised on the CPU into an image of
+// the target's size, uploaded, and blended over the target by one draw.
+class LabelOverlay {
+  public:
+    explicit LabelOverlay(ShaderLibrary& shaders)
+        : program_(&shaders.load("common/fullscreen.vert", "common/overlay.frag")) {}
+
+    void begin(int width, int height) {
+        width_ = width;
+        height_ = height;
+        labels_.clear();
+        clips_.clear();
+    }
+    void add(float x, float y, const std::string& text) {
+        const auto [left, right] = clips_.empty() ? std::pair<int, int>{0, width_} : clips_.back();
+        labels_.push_back({static_cast<int>(x), static_cast<int>(y), text, left, right});
+    }
+    void pushClip(float left, float right) {
+        clips_.emplace_back(static_cast<int>(left), static_cast<int>(right));
+    }
+    void popClip() {
+        if (!clips_.empty()) {
+            clips_.pop_back();
+        }
+    }
+    void draw();
+
+  private:
+    Image rasterise() const;
+
+    const Program* program_;
+    FullscreenTriangle triangle_;
+    std::optional<Texture> texture_;
+    int width_ = 1;
+    int height_ = 1;
+    std::vector<Label> labels_;
+    std::vector<std::pair<int, int>> clips_;
+};
+
+Image LabelOverlay::rasterise() const {
+    Image image{width_, height_, 4,
+                std::vector<std::uint8_t>(static_cast<std::size_t>(width_ * height_) * 4, 0)};
+    const auto pixel = [&](int x, int y) {
+        return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                static_cast<std::size_t>(x)) *
+               4;
+    };
+    for (const Label& label : labels_) {
+        // The box ImGui draws: 2 pixels left of the text, 4 right, 1 above and below.
+        const int textHeight = kGlyphHeight * kScale;
+        const int left = std::max({label.x - 2, label.clipLeft, 0});
+        const int right =
+            std::min({label.x + textWidth(label.text, kScale) + 4, label.clipRight, width_});
+        const int top = std::max(label.y - 1, 0);
+        const int bottom = std::min(label.y + textHeight + 1, height_);
+        for (int y = top; y < bottom; ++y) {
+            for (int x = left; x < right; ++x) {
+                std::uint8_t* p = &image.pixels[pixel(x, y)];
+                p[0] = p[1] = p[2] = 0;
+                p[3] = kBoxAlpha;
+            }
+        }
+        drawText(image, label.x + 1, label.y, label.text, kScale, Rgb{255, 255, 255}, left, right);
+        // The glyphs are opaque; drawText leaves the box's alpha under them.
+        for (int y = top; y < bottom; ++y) {
+            for (int x = left; x < right; ++x) {
+                std::uint8_t* p = &image.pixels[pixel(x, y)];
+                if (p[0] == 255) {
+                    p[3] = 255;
+                }
+            }
+        }
+    }
+    return image;
+}
+
+void LabelOverlay::draw() {
+    if (labels_.empty()) {
+        return;
+    }
+    const Image image = rasterise();
+    if (!texture_ || width_ != image.width || height_ != image.height) {
+        texture_ =
+            makeTexture2D(image.width, image.height, 4, image.pixels.data(), GL_UNSIGNED_BYTE);
+    } else {
+        glBindTexture(GL_TEXTURE_2D, texture_->id());
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA,
+                        GL_UNSIGNED_BYTE, image.pixels.data());
+    }
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    program_->use();
+    program_->setTexture("overlay", *texture_, 0);
+    triangle_.draw();
+    glDisable(GL_BLEND);
+    glEnable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+}
+
+// The overlay of the one UiLayer, as ImGui keeps its one context.
+LabelOverlay*& current() {
+    static LabelOverlay* overlay = nullptr;
+    return overlay;
+}
+
+LabelOverlay& overlay() {
+    if (current() == nullptr) {
+        throw std::logic_error("a label over the image needs the run loop's UI layer");
+    }
+    return *current();
 }
 
 }  // namespace
 
-UiLayer::UiLayer(GLFWwindow* window) {
+UiLayer::UiLayer(GLFWwindow* window, ShaderLibrary& shaders) {
     (void)window;
+    current() = new LabelOverlay(shaders);
 }
 
-UiLayer::~UiLayer() = default;
+UiLayer::~UiLayer() {
+    delete current();
+    current() = nullptr;
+}
 
 void UiLayer::beginFrame(int width, int height, bool overrideDisplaySize) const {
-    (void)width;
-    (void)height;
     (void)overrideDisplaySize;
+    overlay().begin(width, height);
 }
 
-void UiLayer::endFrame() const {}
+void UiLayer::endFrame() const {
+    overlay().draw();
+}
 
-void UiLayer::discardFrame() const {}
+void UiLayer::discardFrame() const {
+    overlay().begin(1, 1);
+}
 
 // The page's own controls take the mouse and the keys before the canvas sees them.
 bool UiLayer::wantsMouse() const {
@@ -40,24 +180,24 @@ bool UiLayer::wantsKeyboard() const {
 }
 
 void drawScreenLabel(float x, float y, const std::string& text) {
-    (void)x;
-    (void)y;
-    notInTheBrowser("the label \"" + text + "\"");
+    overlay().add(x, y, text);
 }
 
 void drawLinePlot(const PlotFrame& frame, const std::vector<PlotSeries>& series,
                   const std::string& title) {
     (void)frame;
     (void)series;
-    notInTheBrowser("the plot \"" + title + "\"");
+    throw std::logic_error("the plot \"" + title +
+                           "\" over the image is not drawn in the browser build yet");
 }
 
 void pushLabelClip(float left, float right) {
-    (void)left;
-    (void)right;
+    overlay().pushClip(left, right);
 }
 
-void popLabelClip() {}
+void popLabelClip() {
+    overlay().popClip();
+}
 
 bool panelOverImage() {
     return false;
@@ -68,7 +208,8 @@ bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& tim
     (void)params;
     (void)timer;
     (void)chapterWidgets;
-    notInTheBrowser("the ImGui panel of " + info.title);
+    throw std::logic_error("the browser build has no ImGui panel (" + info.title +
+                           "): the page's panel sets the parameters");
 }
 
 }  // namespace water

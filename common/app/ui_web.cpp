@@ -1,7 +1,8 @@
 // The UI layer of the browser build. There is no ImGui to draw with: the panel is the page's
 // (HTML, made from the parameter registry; to come), and the labels over the image are drawn
-// here with the 5x7 bitmap font (common/core/bitmap_font.hpp) at twice its size: white on a
-// dark box, as ImGui draws them on the desktop, in another font. The plots over the image
+// here with the 5x7 bitmap font (common/core/bitmap_font.hpp), twice as tall, so that a line of
+// it is about as wide and as tall as ImGui's 13-pixel font: white on a dark box, as ImGui
+// draws them on the desktop, in another font. The plots over the image
 // (chapter 04) stop the run with a message naming what is missing.
 #include "common/app/ui.hpp"
 
@@ -18,7 +19,7 @@
 namespace water {
 namespace {
 
-constexpr int kScale = 2;  // 10x14 glyphs: about ImGui's 13-pixel font
+constexpr int kRowScale = 2;  // 5x14 glyphs, 6 pixels apart (ImGui's are 13 high, 7 apart)
 constexpr std::uint8_t kBoxAlpha = 170;
 
 struct Label {
@@ -71,34 +72,32 @@ class LabelOverlay {
 Image LabelOverlay::rasterise() const {
     Image image{width_, height_, 4,
                 std::vector<std::uint8_t>(static_cast<std::size_t>(width_ * height_) * 4, 0)};
-    const auto pixel = [&](int x, int y) {
-        return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+    const auto pixel = [](const Image& of, int x, int y) {
+        return (static_cast<std::size_t>(y) * static_cast<std::size_t>(of.width) +
                 static_cast<std::size_t>(x)) *
                4;
     };
     for (const Label& label : labels_) {
+        // The text once at the font's size, then each of its rows twice over the box.
+        const int textWidth = water::textWidth(label.text, 1);
+        Image text{std::max(textWidth, 1), kGlyphHeight, 4,
+                   std::vector<std::uint8_t>(
+                       static_cast<std::size_t>(std::max(textWidth, 1)) * kGlyphHeight * 4, 0)};
+        drawText(text, 0, 0, label.text, 1, Rgb{255, 255, 255}, 0, text.width);
         // The box ImGui draws: 2 pixels left of the text, 4 right, 1 above and below.
-        const int textHeight = kGlyphHeight * kScale;
         const int left = std::max({label.x - 2, label.clipLeft, 0});
-        const int right =
-            std::min({label.x + textWidth(label.text, kScale) + 4, label.clipRight, width_});
+        const int right = std::min({label.x + textWidth + 4, label.clipRight, width_});
         const int top = std::max(label.y - 1, 0);
-        const int bottom = std::min(label.y + textHeight + 1, height_);
+        const int bottom = std::min(label.y + kGlyphHeight * kRowScale + 1, height_);
         for (int y = top; y < bottom; ++y) {
             for (int x = left; x < right; ++x) {
-                std::uint8_t* p = &image.pixels[pixel(x, y)];
-                p[0] = p[1] = p[2] = 0;
-                p[3] = kBoxAlpha;
-            }
-        }
-        drawText(image, label.x + 1, label.y, label.text, kScale, Rgb{255, 255, 255}, left, right);
-        // The glyphs are opaque; drawText leaves the box's alpha under them.
-        for (int y = top; y < bottom; ++y) {
-            for (int x = left; x < right; ++x) {
-                std::uint8_t* p = &image.pixels[pixel(x, y)];
-                if (p[0] == 255) {
-                    p[3] = 255;
-                }
+                const int tx = x - (label.x + 1);
+                const int ty = (y - label.y) / kRowScale;
+                const bool ink = tx >= 0 && tx < text.width && y >= label.y && ty < text.height &&
+                                 text.pixels[pixel(text, tx, ty)] == 255;
+                std::uint8_t* p = &image.pixels[pixel(image, x, y)];
+                p[0] = p[1] = p[2] = ink ? 255 : 0;
+                p[3] = ink ? 255 : kBoxAlpha;
             }
         }
     }

@@ -14,7 +14,7 @@ site="$build/site"
 # The chapters that run in the browser so far (web/README.md says what the others need).
 chapters=("$@")
 if [ ${#chapters[@]} -eq 0 ]; then
-    chapters=(01 02)
+    chapters=(01 02 03 04)
 fi
 
 for tool in emcc cmake; do

@@ -4,9 +4,8 @@
 #include "common/app/ui.hpp"
 #include "common/core/mesh_data.hpp"
 
-#include <imgui.h>
-
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 namespace water {
@@ -145,12 +144,7 @@ void SineWaveWater::drawWaterSurface(const Program& water) const {
     gridMesh_->draw();
     if (settings_.wireframe) {
         water.set("wireframe", true);
-        glEnable(GL_POLYGON_OFFSET_LINE);
-        glPolygonOffset(-1.0f, -1.0f);  // the lines in front of the surface they lie on
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        gridMesh_->draw();
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        glDisable(GL_POLYGON_OFFSET_LINE);
+        gridMesh_->drawEdges();  // the lines in front of the surface they lie on
         water.set("wireframe", false);
     }
     glEnable(GL_CULL_FACE);
@@ -176,19 +170,21 @@ void SineWaveWater::overlay(const Frame& frame) {
 }
 
 void SineWaveWater::showWavesAsBuilt() const {
-    if (!ImGui::CollapsingHeader("waves as built")) {
+    if (!panelSection("waves as built")) {
         return;
     }
     for (std::size_t i = 0; i < built_.waves.size(); ++i) {
         const Wave& asSet = settings_.waves[i];
         const Wave& built = built_.waves[i];
-        ImGui::Text("wave%zu: theta %.1f -> %.1f, omega %.3f -> %.3f, phi %.2f -> %.0f", i + 1,
-                    static_cast<double>(asSet.directionDegrees),
-                    static_cast<double>(built.directionDegrees),
-                    static_cast<double>(asSet.spatialFrequency),
-                    static_cast<double>(built.spatialFrequency),
-                    static_cast<double>(asSet.timeFrequency),
-                    static_cast<double>(built.timeFrequency));
+        char line[160];
+        std::snprintf(
+            line, sizeof line, "wave%zu: theta %.1f -> %.1f, omega %.3f -> %.3f, phi %.2f -> %.0f",
+            i + 1, static_cast<double>(asSet.directionDegrees),
+            static_cast<double>(built.directionDegrees),
+            static_cast<double>(asSet.spatialFrequency),
+            static_cast<double>(built.spatialFrequency), static_cast<double>(asSet.timeFrequency),
+            static_cast<double>(built.timeFrequency));
+        panelText(line);
     }
 }
 

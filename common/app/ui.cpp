@@ -195,6 +195,14 @@ bool panelOverImage() {
     return true;
 }
 
+bool panelSection(const std::string& title) {
+    return ImGui::CollapsingHeader(title.c_str());
+}
+
+void panelText(const std::string& line) {
+    ImGui::TextUnformatted(line.c_str());
+}
+
 bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& timer,
                       const std::function<void()>& chapterWidgets) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);

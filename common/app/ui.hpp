@@ -68,6 +68,11 @@ void drawLinePlot(const PlotFrame& frame, const std::vector<PlotSeries>& series,
 void pushLabelClip(float left, float right);
 void popLabelClip();
 
+// Widgets of a chapter's own, for its ui() (below the parameters in the panel): a section that
+// folds (whether it is open now) and a line of text.
+bool panelSection(const std::string& title);
+void panelText(const std::string& line);
+
 // Whether this build draws the panel over the image: the desktop's does (ImGui); the browser's
 // has no ImGui (Debian ships no sources to compile it with emcc) and leaves it to the page.
 bool panelOverImage();

@@ -1,11 +1,13 @@
 #version 330 core
-// The labels over the image in the browser build (common/app/ui_web.cpp): an image of the
-// target's size, its rows from the top, in display colours with their coverage in alpha. The
-// browser's target encodes what it is given (an sRGB target always does in WebGL2): the colours
-// are decoded first, and the blend mixes them in linear light.
+// The labels and plots over the image in the browser build (common/app/ui_web.cpp): an image
+// of the target's size, its rows from the top, in display colours with their coverage in
+// alpha, mixed in display colours over `under`, a copy of the target, as ImGui mixes them on
+// the desktop. The target is sRGB and encodes what it is given (WebGL2 has no switch to turn
+// that off): the mix is decoded to linear light for it to give the display colour back.
 #include "common/color_space.glsl"
 
 uniform sampler2D overlay;
+uniform sampler2D under;
 out vec4 fragColor;
 
 void main() {
@@ -15,5 +17,7 @@ void main() {
     if (label.a == 0.0) {
         discard;
     }
-    fragColor = vec4(linearFromSrgb(label.rgb), label.a);
+    vec4 below = texelFetch(under, p, 0);  // decoded by the sampler: linear light
+    vec3 display = mix(srgbFromLinear(below.rgb), label.rgb, label.a);
+    fragColor = vec4(linearFromSrgb(display), mix(below.a, 1.0, label.a));
 }

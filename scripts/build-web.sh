@@ -3,7 +3,7 @@
 # (the CMake preset `web`, in build-web/), and gathers each chapter's page, script, WebAssembly
 # and packaged shaders into build-web/site/. Installs nothing: it needs the packages emscripten,
 # libglm-dev and libstb-dev (chromium to look at the pages: scripts/web-check.py).
-#   scripts/build-web.sh [NN...]     the chapters by number; default: those ported so far
+#   scripts/build-web.sh [NN...]     the chapters by number; default: all eight
 #   then: python3 -m http.server --bind 127.0.0.1 --directory build-web/site 8080
 #         and open http://127.0.0.1:8080/ch01.html?time=2&size=640x360
 set -euo pipefail
@@ -11,10 +11,9 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$repo/build-web"
 site="$build/site"
 
-# The chapters that run in the browser so far (web/README.md says what the others need).
 chapters=("$@")
 if [ ${#chapters[@]} -eq 0 ]; then
-    chapters=(01 02 03 04)
+    chapters=(01 02 03 04 05 06 07 08)
 fi
 
 for tool in emcc cmake; do

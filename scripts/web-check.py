@@ -4,7 +4,7 @@ desktop's golden image of the same view, size and time (tests/golden/). Standard
 
     scripts/build-web.sh && python3 scripts/web-check.py [--gpu mesa|swiftshader] [NN:VIEW ...]
 
-Default: the golden views of the chapters ported so far (01, 02). For each, the page
+Default: the golden views without labels or plots (chapters 01, 02, 05, 07, 08). For each, the page
 build-web/site/chNN.html is loaded with ?time=2&size=320x180&view=VIEW (the golden tests'
 settings), in a window of that size, and its screenshot compared with
 tests/golden/<chapter>_<view>.png. Any message on the page's console fails the check (a chapter
@@ -12,7 +12,7 @@ prints nothing while it runs well).
 
 Chromium draws WebGL2 through ANGLE, on one of two CPU rasterisers:
   mesa         (default) ANGLE on OpenGL, that is Mesa's llvmpipe on a virtual display
-               (xvfb-run): the rasteriser the references were made with. Chapters 01 and 02
+               (xvfb-run): the rasteriser the references were made with. The default views
                measured a mean of at most 0.007 levels there, and at most 2 pixels beyond 16.
   swiftshader  ANGLE on SwiftShader (--use-angle=swiftshader), which needs no display. Its
                edges and roundings differ a little (chapter 01: a mean of 0.04 to 0.18 levels,
@@ -39,7 +39,10 @@ SITE = REPO / "build-web" / "site"
 GOLDEN = REPO / "tests" / "golden"
 WIDTH, HEIGHT, TIME = 320, 180, 2
 MAX_MEAN, MAX_BEYOND_SHARE, BEYOND = 0.5, 0.005, 16
-DEFAULT_CASES = ["01:front", "01:side", "01:top", "02:above", "02:below"]
+# The chapters whose pictures hold no label or plot: those are drawn in another font in the
+# browser (web/README.md), and differ there by their glyphs and curves only.
+DEFAULT_CASES = ["01:front", "01:side", "01:top", "02:above", "02:below", "05:above", "05:below",
+                 "05:up", "07:above", "07:below", "08:above", "08:below"]
 
 
 def read_png(path):

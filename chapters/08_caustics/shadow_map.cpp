@@ -17,7 +17,8 @@ ShadowMap::ShadowMap(int size) : size_(size), depth_(GL_TEXTURE_2D) {
     fbo_ = GlHandle<detail::deleteFramebuffer>(fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_.id(), 0);
-    glDrawBuffer(GL_NONE);
+    const GLenum noColour = GL_NONE;  // glDrawBuffers: OpenGL ES (WebGL2) has no glDrawBuffer
+    glDrawBuffers(1, &noColour);
     glReadBuffer(GL_NONE);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

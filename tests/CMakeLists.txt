@@ -36,6 +36,7 @@ add_executable(unit_tests
     unit/test_nrrd.cpp
     unit/test_optics.cpp
     unit/test_params.cpp
+    unit/test_params_json.cpp
     unit/test_plot.cpp
     unit/test_procedural.cpp
     unit/test_shader_fuzz.cpp
@@ -648,6 +649,16 @@ add_test(NAME "docs: the course site builds with mkdocs --strict"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/site_test.cmake)
 set_tests_properties("docs: the course site builds with mkdocs --strict" PROPERTIES LABELS cli)
 
+# The browser's panel (web/panel.js), made in headless Chromium from each chapter's real
+# parameters (--params-json): a control for each with its range and meaning, and one control of
+# each kind moved, reaching the chapter as --set would and the page's address.
+foreach(chapter IN LISTS water_chapters)
+    add_test(NAME "web: the panel of ${chapter}"
+        COMMAND ${WATER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/panel_test.py
+            $<TARGET_FILE:ch${chapter}> ${PROJECT_SOURCE_DIR})
+    set_tests_properties("web: the panel of ${chapter}" PROPERTIES LABELS web TIMEOUT 120)
+endforeach()
+
 # The costs page (scripts/benchmark.sh makes it; these never measure): it has numbers for
 # every chapter there is and embeds its plots; and the script that writes it reads what
 # --benchmark prints and takes the medians and marks the misses as worked out by hand.
@@ -953,6 +964,14 @@ water_cli_test(NAME "08 the comparison's halves" CHAPTER 08_caustics GL EXIT 0
 water_cli_test(NAME "08 from the top, no stripes over the pool" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 960x540 --time 2 --view top
     CHECK "shot stripes 280,80,400,400 12")
+# The tiles read through the waves: the floor's horizontal grout lines, averaged along each
+# row, still peak at the pitch they have under flat water (measured 61.6 times the power around
+# it; 29.3 before the passes read the tiles at the window's detail).
+water_cli_test(NAME "08 from the top, the tile grid shows through the waves" CHAPTER 08_caustics
+    GL EXIT 0
+    ARGS --headless --size 960x540 --time 2 --view top
+    OTHER_ARGS --headless --size 960x540 --time 2 --view top --set waves.height=0
+    CHECK "shot grid 300,200,380,280 other rows 20")
 water_cli_test(NAME "08 below, a sunlit pool" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 960x540 --time 2 --view below
     CHECK "shot luminance 0,0,960,540 80")

@@ -12,7 +12,8 @@
 
 namespace water {
 
-UiLayer::UiLayer(GLFWwindow* window) {
+UiLayer::UiLayer(GLFWwindow* window, ShaderLibrary& shaders) {
+    (void)shaders;  // ImGui has its own
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -192,6 +193,14 @@ void popLabelClip() {
 
 bool panelOverImage() {
     return true;
+}
+
+bool panelSection(const std::string& title) {
+    return ImGui::CollapsingHeader(title.c_str());
+}
+
+void panelText(const std::string& line) {
+    ImGui::TextUnformatted(line.c_str());
 }
 
 bool drawChapterPanel(const PanelInfo& info, Params& params, const GpuTimer& timer,

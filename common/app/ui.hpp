@@ -1,6 +1,7 @@
 // The Dear ImGui layer and the panel every chapter shows: title, summary, docs page,
 // parameters (made from the chapter's declaration), per-pass GPU times and FPS. F1 hides it.
-// Desktop: common/app/ui.cpp. Browser: common/app/ui_web.cpp (no ImGui there).
+// Desktop: common/app/ui.cpp. Browser: common/app/ui_web.cpp (no ImGui there: labels in a
+// bitmap font, no panel).
 #pragma once
 
 #include "common/core/params.hpp"
@@ -14,6 +15,8 @@
 struct GLFWwindow;
 
 namespace water {
+
+class ShaderLibrary;
 
 struct PanelInfo {
     std::string title;
@@ -33,7 +36,8 @@ struct PanelInfo {
 
 class UiLayer {
   public:
-    explicit UiLayer(GLFWwindow* window);
+    // `shaders`: the browser build draws the labels with a program of its own from them.
+    UiLayer(GLFWwindow* window, ShaderLibrary& shaders);
     ~UiLayer();
     UiLayer(const UiLayer&) = delete;
     UiLayer& operator=(const UiLayer&) = delete;
@@ -63,6 +67,11 @@ void drawLinePlot(const PlotFrame& frame, const std::vector<PlotSeries>& series,
 // half's labels inside its half.
 void pushLabelClip(float left, float right);
 void popLabelClip();
+
+// Widgets of a chapter's own, for its ui() (below the parameters in the panel): a section that
+// folds (whether it is open now) and a line of text.
+bool panelSection(const std::string& title);
+void panelText(const std::string& line);
 
 // Whether this build draws the panel over the image: the desktop's does (ImGui); the browser's
 // has no ImGui (Debian ships no sources to compile it with emcc) and leaves it to the page.

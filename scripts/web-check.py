@@ -45,7 +45,8 @@ DEFAULT_CASES = ["01:front", "01:side", "01:top", "02:above", "02:below", "05:ab
                  "05:up", "07:above", "07:below", "08:above", "08:below"]
 # One parameter moved through the page's panel (its control, as a hand would), against the
 # desktop chapter run with --set of the same: the picture must change as the desktop's does.
-PANEL_CASES = ["01:front:light.intensity=2.5", "02:above:water.tintStrength=1"]
+PANEL_CASES = ["01:front:light.intensity=2.5", "02:above:water.tintStrength=1",
+               "08:below:caustics.model=bands"]
 MIN_CHANGE = 2.0  # mean levels between the moved picture and the default one, at least
 
 

@@ -13,6 +13,8 @@
 # docs/performance.md, docs/images/performance_passes.png and performance_startup.png. To make
 # the page again from the same results without measuring:
 #   /usr/bin/python3 scripts/performance_page.py build/benchmark/results.txt
+#   - the same frames in the browser, where the chapters are built for it (scripts/build-web.sh):
+#     scripts/web-benchmark.py, WEB_RUNS times (default 1).
 # Environment: BENCHMARK_FRAMES (default 120), BENCHMARK_RUNS (3), STARTUP_RUNS (11),
 # SKIP_DEPS=1 (install nothing), SKIP_BUILD=1 (use what is in build/bin/).
 # Figures depend on the machine and its load: compare them with each other (that is what U is
@@ -142,7 +144,7 @@ if [ -d "$web_site" ] && command -v chromium >/dev/null 2>&1; then
     done
     echo
     echo "== in the browser: ?benchmark=$frames&size=$size, chapters ${web_chapters[*]}"
-    for run in $(seq 1 "$runs"); do
+    for run in $(seq 1 "${WEB_RUNS:-1}"); do
         "$page_python" "$repo/scripts/web-benchmark.py" --frames "$frames" --size "$size" \
             --results "$partial" --run "$run" "${web_chapters[@]}" | grep -E "^==|^frame time"
     done

@@ -16,8 +16,11 @@ Chromium draws WebGL2 through ANGLE, on one of two CPU rasterisers:
                measured a mean of at most 0.007 levels there, and at most 2 pixels beyond 16.
   swiftshader  ANGLE on SwiftShader (--use-angle=swiftshader), which needs no display. Its
                edges and roundings differ a little (chapter 01: a mean of 0.04 to 0.18 levels,
-               0.04% to 0.21% of the pixels beyond 16), and from under chapter 02's water it
-               draws a piece of the deck's underside that llvmpipe culls (02:below fails).
+               0.04% to 0.21% of the pixels beyond 16), and from under the water (02:below,
+               05:below, 08:below fail) it shows, through the surface, a piece of a wall that
+               the clip distance discards on llvmpipe: the clip distance, interpolated as a
+               varying (WebGL2 has no gl_ClipDistance), is probably wrong there on triangles
+               that reach behind the eye.
 The tolerance holds for both: a mean difference of at most 0.5 levels, and at most 0.5% of the
 pixels off by more than 16 levels in a channel.
 """

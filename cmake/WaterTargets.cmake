@@ -62,8 +62,7 @@ function(water_add_chapter folder)
 endfunction()
 
 # The browser's chapter: a .js (Debian's emcc 3.1.6 crashes making its own .html) and the page
-# made from web/chapter.html.in, with the panel web/panel.js beside it. The shader folder, and
-# nothing else, is packaged as /shaders.
+# made from web/chapter.html.in. The shader folder, and nothing else, is packaged as /shaders.
 function(water_web_chapter target number)
     set_target_properties(${target} PROPERTIES SUFFIX .js
                                                CXX_LINKER_LAUNCHER "${WATER_WEB_LINKER_LAUNCHER}")
@@ -71,14 +70,11 @@ function(water_web_chapter target number)
     target_link_options(${target} PRIVATE
         --preload-file ${WATER_SHADER_DIR}@${WATER_RUN_SHADER_DIR}
         -sALLOW_MEMORY_GROWTH=1
-        -sEXIT_RUNTIME=0
-        -sEXPORTED_RUNTIME_METHODS=ccall)
+        -sEXIT_RUNTIME=0)
     set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${shaders})
     set(WATER_PAGE_SCRIPT ${target}.js)
     set(WATER_PAGE_PROGRAM ${target})
     set(WATER_PAGE_TITLE "Chapter ${number}")
     configure_file(${PROJECT_SOURCE_DIR}/web/chapter.html.in
                    ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/ch${number}.html @ONLY)
-    configure_file(${PROJECT_SOURCE_DIR}/web/panel.js ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/panel.js
-                   COPYONLY)
 endfunction()

@@ -42,5 +42,4 @@ for target in "${targets[@]}"; do
     cp "$build/bin/$target.js" "$build/bin/$target.wasm" "$build/bin/$target.data" \
         "$build/bin/ch$number.html" "$site/"
 done
-cp "$build/bin/panel.js" "$site/"
 echo "build-web.sh: ${targets[*]} in $site"

@@ -162,7 +162,7 @@ def main():
         reference = references[0]
         shot = out_dir / f"web_{reference.name}"
         url = (f"http://127.0.0.1:{server.server_port}/{page.name}"
-               f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}&panel=off")
+               f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}")
         console = screenshot(args.chromium, args.gpu, url, shot)
         mean, share = difference(shot, reference)
         ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and not console

@@ -11,8 +11,6 @@
 #include "common/gl/frame_limits.hpp"
 
 #ifdef __EMSCRIPTEN__
-#include "common/app/panel_json.hpp"
-
 #include <emscripten/emscripten.h>
 #endif
 
@@ -77,12 +75,6 @@ std::optional<int> prepare(ChapterRun& run, int argc, char** argv) {
 }
 
 #ifdef __EMSCRIPTEN__
-// The run the page talks to (water_panel_json, water_set below), while it runs.
-ChapterRun*& pageRun() {
-    static ChapterRun* run = nullptr;
-    return run;
-}
-
 // The browser asks for each frame when it can show one (requestAnimationFrame). The run lives
 // on the heap from its first frame to its last, then goes as it does on the desktop.
 void browserFrame(void* data) {
@@ -98,7 +90,6 @@ void browserFrame(void* data) {
     if (!more) {
         emscripten_cancel_main_loop();
         std::cout << run->program << ": done, exit status " << status << "\n";
-        pageRun() = nullptr;
         delete run;
     }
 }
@@ -111,7 +102,6 @@ int runChecked(int argc, char** argv, const ChapterFactory& makeChapter) {
     }
 #ifdef __EMSCRIPTEN__
     run->session->start();
-    pageRun() = run.get();
     emscripten_set_main_loop_arg(browserFrame, run.release(), 0, false);
     return 0;
 #else
@@ -135,37 +125,3 @@ int runChapter(int argc, char** argv, const ChapterFactory& makeChapter) {
 }
 
 }  // namespace water
-
-#ifdef __EMSCRIPTEN__
-// What the page asks of the running chapter (web/chapter.html.in builds web/panel.js with them).
-extern "C" {
-
-// The chapter's views and parameters as JSON, as --params-json prints them; empty once the run
-// is over.
-EMSCRIPTEN_KEEPALIVE const char* water_panel_json() {
-    static std::string json;
-    const water::ChapterRun* run = water::pageRun();
-    json = run != nullptr ? water::chapterPanelJson(run->info, run->params) : "";
-    return json.c_str();
-}
-
-// One setting as `--set NAME=VALUE` takes it, as the desktop's panel makes it: empty, or what is
-// wrong with it.
-EMSCRIPTEN_KEEPALIVE const char* water_set(const char* name, const char* value) {
-    static std::string error;
-    error.clear();
-    water::ChapterRun* run = water::pageRun();
-    if (run == nullptr) {
-        error = "the chapter does not run any more";
-        return error.c_str();
-    }
-    try {
-        run->params.set(name, value);
-        run->params.touch();
-    } catch (const std::exception& problem) {
-        error = problem.what();
-    }
-    return error.c_str();
-}
-}
-#endif

@@ -99,6 +99,7 @@ const WaterPanel = (() => {
             input.type = "range";
             if (param.powerOfTwo) {
                 // The slider moves over the exponents: every stop is a power of two.
+                input.dataset.powerOfTwo = "1";
                 input.min = Math.log2(param.min);
                 input.max = Math.log2(param.max);
                 input.step = 1;
@@ -161,7 +162,8 @@ const WaterPanel = (() => {
             panel.appendChild(control(pause, (value) => chapter.pause(value)));
         }
         if (chapter.time) {
-            const time = {name: "time", type: "float", value: 0, min: 0, max: 60,
+            const start = Number(new URLSearchParams(window.location.search).get("time")) || 0;
+            const time = {name: "time", type: "float", value: Math.min(start, 60), min: 0, max: 60,
                           meaning: "the chapter's clock, in seconds (moves it there)"};
             panel.appendChild(control(time, (value) => chapter.time(value)));
         }
@@ -197,5 +199,31 @@ const WaterPanel = (() => {
         return panel;
     }
 
-    return {build, valueText, addressWith, colorToHex, hexToColor};
+    // Moves the control of `name` to `text` (as --set would take it) and fires the event a hand
+    // would: what the browser tests do to the live panel. False if there is no such control.
+    function move(container, name, text) {
+        const input = container.querySelector(`[data-param="${name}"]`);
+        if (input === null) {
+            return false;
+        }
+        if (input.type === "checkbox") {
+            input.checked = ["on", "true", "1"].includes(text);
+            input.dispatchEvent(new Event("change"));
+        } else if (input.type === "color") {
+            input.value = colorToHex(text.split(",").map(Number));
+            input.dispatchEvent(new Event("input"));
+        } else if (input.tagName === "SELECT") {
+            input.value = text;
+            input.dispatchEvent(new Event("change"));
+        } else if (input.dataset.powerOfTwo) {
+            input.value = Math.log2(Number(text));  // a power of two's slider is its exponent
+            input.dispatchEvent(new Event("change"));
+        } else {
+            input.value = text;
+            input.dispatchEvent(new Event("input"));
+        }
+        return true;
+    }
+
+    return {build, move, valueText, addressWith, colorToHex, hexToColor};
 })();

@@ -53,6 +53,43 @@ int Session::run() {
 }
 
 // GL debug output, the input callbacks, the chapter's own resources, the headless target.
+std::string Session::setParam(const std::string& name, const std::string& text) {
+    const Param* param = params_.find(name);
+    if (param == nullptr) {
+        return "unknown parameter '" + name + "' (--list-params lists them)";
+    }
+    const ParamValue before = param->value();
+    try {
+        params_.set(name, text);
+        compare_.check(params_);  // compare=on needs the chapter's lesson-off settings
+    } catch (const std::exception& error) {
+        params_.restore(name, before);
+        return error.what();
+    }
+    return "";
+}
+
+bool Session::setView(const std::string& name) {
+    for (const CameraView& view : info_.views) {
+        if (view.name == name) {
+            view_ = view;
+            camera_.setView(view_);
+            return true;
+        }
+    }
+    return false;
+}
+
+void Session::setPaused(bool paused) {
+    if (clock_.paused() != paused) {
+        clock_.togglePause();
+    }
+}
+
+void Session::setTime(double seconds) {
+    clock_.setTime(seconds);
+}
+
 void Session::start() {
     enableDebugOutput(diagnostics_);
     cameraInput_.attach(window_.handle());
@@ -62,14 +99,21 @@ void Session::start() {
 
     // Every frame is drawn offscreen (common/app/frame_target.hpp); a window's is copied to it.
     frameTarget_.emplace(frameSettings_, shaders_);
-    camera_.setView(plan_.startView);
+    view_ = plan_.startView;
+    camera_.setView(view_);
     if (plan_.benchmark) {
         int width = options_.width;
         int height = options_.height;
         if (!plan_.headless) {
             window_.framebufferSize(width, height);
         }
-        calibration_.emplace(shaders_, std::max(width, 1), std::max(height, 1));
+        if (width <= 0 || height <= 0) {  // a browser's canvas may not have its size yet
+            width = options_.width;
+            height = options_.height;
+        }
+        calibration_.emplace(shaders_, width, height);
+        benchmarkWidth_ = width;
+        benchmarkHeight_ = height;
     }
     showUi_ = !plan_.headless || options_.ui;
     startClock_ = glfwGetTime();
@@ -162,8 +206,8 @@ void Session::handleInput() {
 }
 
 void Session::placeCamera(Frame& frame) {
-    if (plan_.startView.path) {  // a view that moves with the clock
-        camera_.setView(plan_.startView.path(frame.time));
+    if (view_.path) {  // a view that moves with the clock
+        camera_.setView(view_.path(frame.time));
     }
     frame.camera = &camera_;
     frame.view = camera_.viewMatrix();
@@ -254,7 +298,7 @@ void Session::finishFrame(const Frame& frame, std::chrono::steady_clock::time_po
                   << frame.width << "x" << frame.height << ")\n";
     }
     if (plan_.benchmark) {
-        glFinish();
+        finishGpu();
         timer_.collect(true);
     }
     if (!plan_.headless) {
@@ -302,10 +346,9 @@ void Session::report() const {
     if (!plan_.benchmark) {
         return;
     }
-    printBenchmark(
-        BenchmarkSamples{info_.id, options_.benchmarkFrames, plan_.headless ? options_.width : 0,
-                         plan_.headless ? options_.height : 0, frameTimes_, calibrationTimes_},
-        timer_);
+    printBenchmark(BenchmarkSamples{info_.id, options_.benchmarkFrames, benchmarkWidth_,
+                                    benchmarkHeight_, frameTimes_, calibrationTimes_},
+                   timer_);
 }
 
 }  // namespace water

@@ -8,7 +8,10 @@ Default: the golden views without labels or plots (chapters 01, 02, 05, 07, 08).
 build-web/site/chNN.html is loaded with ?time=2&size=320x180&view=VIEW (the golden tests'
 settings), in a window of that size, and its screenshot compared with
 tests/golden/<chapter>_<view>.png. Any message on the page's console fails the check (a chapter
-prints nothing while it runs well).
+prints nothing while it runs well). Then the panel cases (--panel NN:VIEW:NAME=VALUE): the
+page moves that parameter's control in its own panel (?try=), and the picture must match the
+desktop chapter run with --set NAME=VALUE (rendered by the chapter in --native) within the same
+tolerance, and differ from the default view by a mean of at least 2 levels.
 
 Chromium draws WebGL2 through ANGLE, on one of two CPU rasterisers:
   mesa         (default) ANGLE on OpenGL, that is Mesa's llvmpipe on a virtual display

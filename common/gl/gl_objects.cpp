@@ -167,9 +167,15 @@ void Framebuffer::resize(int width, int height, float scale) {
     }
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
+        // OpenGL ES 3.0 (WebGL2) draws into float targets only with EXT_color_buffer_float
+        // (and blends them with EXT_float_blend): the usual reason there.
+        const std::string floats =
+            isFloat ? ": drawing into a float target needs EXT_color_buffer_float, which a "
+                      "browser's WebGL2 may lack (try another browser, or one with a GPU)"
+                    : "";
         throw std::runtime_error("framebuffer " + std::to_string(width) + "x" +
                                  std::to_string(height) + " is incomplete (status " +
-                                 std::to_string(status) + ")");
+                                 std::to_string(status) + ")" + floats);
     }
 }
 

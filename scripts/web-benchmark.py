@@ -18,6 +18,7 @@ import pathlib
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -98,7 +99,7 @@ def console_text(event):
 def run_page(chromium, gpu, url, timeout):
     """The page's console lines, up to and with the one that gives the frame time."""
     display = ["xvfb-run", "-a"] if gpu == "mesa" else []
-    profile = pathlib.Path(os.environ.get("TMPDIR", "/tmp")) / f"water-bench-{os.getpid()}"
+    profile = pathlib.Path(tempfile.mkdtemp(prefix="water-bench-"))  # one of its own a page
     command = display + [chromium, "--headless=new", "--no-sandbox", *BACKENDS[gpu],
                          "--remote-debugging-pipe", f"--user-data-dir={profile}",
                          "--window-size=1400,900", "about:blank"]
@@ -145,12 +146,16 @@ def main():
     for number in args.chapters:
         url = (f"http://127.0.0.1:{server.server_port}/ch{number}.html"
                f"?benchmark={args.frames}&size={args.size}&nopanel")
-        lines = run_page(args.chromium, args.gpu, url, args.timeout)
+        try:
+            lines = run_page(args.chromium, args.gpu, url, args.timeout)
+        except (RuntimeError, TimeoutError) as error:  # a browser that did not start: once more
+            print(f"ch{number}: {error}; once more")
+            lines = run_page(args.chromium, args.gpu, url, args.timeout)
         done = any(line.startswith("frame time:") for line in lines)
         failed += not done
         report += [f"== ch{number}"] + lines
         if args.results and done:
-            exe = next(SITE.glob(f"ch{number}_*.js")).stem
+            exe = next(web_check.SITE.glob(f"ch{number}_*.js")).stem
             with open(args.results, "a") as results:
                 results.write(f"### web exe={exe} backend={args.gpu} run={args.run}\n")
                 results.write("\n".join(lines) + "\n")

@@ -39,9 +39,9 @@ class DevTools:
         self._from_browser, from_browser_w = os.pipe()
 
         # The pipes where Chromium looks for them: a shell puts them at 3 and 4, then becomes
-        # the command.
+        # the command (bash: dash's redirections take one-digit descriptors only).
         place = f'exec "$@" 3<&{to_browser_r} 4>&{from_browser_w}'
-        self.process = subprocess.Popen(["sh", "-c", place, "sh", *command],
+        self.process = subprocess.Popen(["bash", "-c", place, "bash", *command],
                                         pass_fds=(to_browser_r, from_browser_w),
                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(to_browser_r)
@@ -90,6 +90,8 @@ class DevTools:
             self.process.wait(timeout=10)
         except subprocess.TimeoutExpired:
             self.process.kill()
+        os.close(self._to_browser)
+        os.close(self._from_browser)
 
 
 def console_text(event):
@@ -148,8 +150,11 @@ def main():
                f"?benchmark={args.frames}&size={args.size}&nopanel")
         try:
             lines = run_page(args.chromium, args.gpu, url, args.timeout)
-        except (RuntimeError, TimeoutError) as error:  # a browser that did not start: once more
+        except (RuntimeError, TimeoutError, OSError) as error:
+            # A browser that did not start (xvfb-run -a may race a display that is going away
+            # for a free number): once more, a moment later.
             print(f"ch{number}: {error}; once more")
+            time.sleep(3)
             lines = run_page(args.chromium, args.gpu, url, args.timeout)
         done = any(line.startswith("frame time:") for line in lines)
         failed += not done

@@ -11,7 +11,10 @@ tests/golden/<chapter>_<view>.png. Any message on the page's console fails the c
 prints nothing while it runs well). Then the panel cases (--panel NN:VIEW:NAME=VALUE): the
 page moves that parameter's control in its own panel (?try=), and the picture must match the
 desktop chapter run with --set NAME=VALUE (rendered by the chapter in --native) within the same
-tolerance, and differ from the default view by a mean of at least 2 levels.
+tolerance, and differ from the default view by a mean of at least 2 levels. Then the plain
+cases (--plain NN:VIEW:NAME=VALUE,...): the chapters whose pictures hold labels or plots (03,
+04, 06: drawn in another font in the browser), with those switched off by the address (?set=),
+against the desktop with the same --set, within the same tolerance.
 
 Chromium draws WebGL2 through ANGLE, on one of two CPU rasterisers:
   mesa         (default) ANGLE on OpenGL, that is Mesa's llvmpipe on a virtual display
@@ -54,6 +57,12 @@ DEFAULT_CASES = ["01:front", "01:side", "01:top", "02:above", "02:below", "05:ab
 PANEL_CASES = ["01:front:light.intensity=2.5", "02:above:water.tintStrength=1",
                "08:below:caustics.model=bands"]
 MIN_CHANGE = 2.0  # mean levels between the moved picture and the default one, at least
+# The chapters whose pictures hold labels or plots (03, 04, 06) with those switched off by the
+# address (?set=), against the desktop with the same --set: the rest of their picture.
+PLAIN_CASES = ["03:above:noise.panels=off", "03:below:noise.panels=off",
+               "04:above:waves.plot=off,waves.slicePanel=off",
+               "04:below:waves.plot=off,waves.slicePanel=off",
+               "06:above:fresnel.plot=off", "06:below:fresnel.plot=off"]
 
 
 def read_png(path):
@@ -155,6 +164,9 @@ def main():
     parser.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     parser.add_argument("--panel", nargs="*", default=PANEL_CASES,
                         help="NN:VIEW:NAME=VALUE, moved through the panel (default: %(default)s)")
+    parser.add_argument("--plain", nargs="*", default=PLAIN_CASES,
+                        help="NN:VIEW:NAME=VALUE[,...] set by the address: the chapters with "
+                        "labels, those switched off (default: %(default)s)")
     parser.add_argument("--native", default=str(REPO / "build" / "bin"),
                         help="the desktop chapters, which render the panel cases' references")
     args = parser.parse_args()
@@ -186,14 +198,18 @@ def main():
             print(f"    console: {line}")
     for case in args.panel:
         failed += not panel_case(case, args, server, out_dir)
+    for case in args.plain:
+        failed += not panel_case(case, args, server, out_dir, through_panel=False)
     server.shutdown()
     return 1 if failed else 0
 
 
-def panel_case(case, args, server, out_dir):
+def panel_case(case, args, server, out_dir, through_panel=True):
     """One parameter moved through the live panel (the page's ?try=), against the desktop's
-    --set of it, and against the picture before (it must have changed)."""
+    --set of it, and against the picture before (it must have changed). Without the panel:
+    the settings (NAME=VALUE, comma-separated) in the address, against the desktop's --set."""
     number, view, setting = case.split(":", 2)
+    settings = [setting] if through_panel else setting.split(",")
     page = SITE / f"ch{number}.html"
     natives = sorted(pathlib.Path(args.native).glob(f"ch{number}_*"))
     references = sorted(GOLDEN.glob(f"{number}_*_{view}.png"))
@@ -201,20 +217,25 @@ def panel_case(case, args, server, out_dir):
         print(f"{case}: FAILED: needs {page.name}, one desktop chapter {number} in "
               f"{args.native} and one golden image of view '{view}'")
         return False
-    tag = f"{number}_{view}_{setting.replace('=', '_')}"
+    tag = f"{number}_{view}_{setting.replace('=', '_').replace(',', '_')}"
     native, shot = out_dir / f"native_{tag}.png", out_dir / f"web_{tag}.png"
+    sets = [word for item in settings for word in ("--set", item)]
     subprocess.run(["xvfb-run", "-a", str(natives[0]), "--headless", "--size",
-                    f"{WIDTH}x{HEIGHT}", "--time", str(TIME), "--view", view, "--set", setting,
+                    f"{WIDTH}x{HEIGHT}", "--time", str(TIME), "--view", view, *sets,
                     "--screenshot", str(native)], check=True, capture_output=True, timeout=120)
+    how = f"try={setting}" if through_panel else "&".join(f"set={item}" for item in settings)
     url = (f"http://127.0.0.1:{server.server_port}/{page.name}"
-           f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}&nopanel&try={setting}")
+           f"?time={TIME}&size={WIDTH}x{HEIGHT}&view={view}&nopanel&{how}")
     console = screenshot(args.chromium, args.gpu, url, shot)
     mean, share = difference(shot, native)
     moved, _ = difference(shot, references[0])
-    ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and moved >= MIN_CHANGE and not console
-    print(f"{case}: {'ok' if ok else 'FAILED'}: through the panel against the desktop's --set: "
-          f"mean {mean:.3f} levels, {100 * share:.2f}% beyond {BEYOND}; changed from the default "
-          f"by a mean of {moved:.2f} levels (at least {MIN_CHANGE}); {len(console)} console "
+    changed = moved >= MIN_CHANGE or not through_panel
+    ok = mean <= MAX_MEAN and share <= MAX_BEYOND_SHARE and changed and not console
+    print(f"{case}: {'ok' if ok else 'FAILED'}: "
+          f"{'through the panel' if through_panel else 'set by the address'} against the "
+          f"desktop's --set: mean {mean:.3f} levels, {100 * share:.2f}% beyond {BEYOND}; changed "
+          f"from the default by a mean of {moved:.2f} levels"
+          f"{f' (at least {MIN_CHANGE})' if through_panel else ''}; {len(console)} console "
           f"messages")
     for line in console:
         print(f"    console: {line}")

@@ -52,7 +52,7 @@ int Session::run() {
     return exitStatus_;
 }
 
-// GL debug output, the input callbacks, the chapter's own resources, the headless target.
+// A page's panel (the browser's): each change as the window's panel and keys would make it.
 std::string Session::setParam(const std::string& name, const std::string& text) {
     const Param* param = params_.find(name);
     if (param == nullptr) {
@@ -90,6 +90,7 @@ void Session::setTime(double seconds) {
     clock_.setTime(seconds);
 }
 
+// GL debug output, the input callbacks, the chapter's own resources, the headless target.
 void Session::start() {
     enableDebugOutput(diagnostics_);
     cameraInput_.attach(window_.handle());

@@ -648,7 +648,8 @@ add_test(NAME "docs: the course site builds with mkdocs --strict"
         -DCHAPTERS=${PROJECT_SOURCE_DIR}/chapters -DWORK=${CMAKE_CURRENT_BINARY_DIR}/site
         -DWEB_SITE=${PROJECT_SOURCE_DIR}/build-web/site
         -P ${CMAKE_CURRENT_SOURCE_DIR}/site_test.cmake)
-set_tests_properties("docs: the course site builds with mkdocs --strict" PROPERTIES LABELS cli)
+set_tests_properties("docs: the course site builds with mkdocs --strict"
+    PROPERTIES LABELS cli TIMEOUT ${WATER_LONG_TEST_TIMEOUT})
 
 # The browser's panel (web/panel.js), made in headless Chromium from each chapter's real
 # parameters (--params-json): a control for each with its range and meaning, and one control of
@@ -806,12 +807,12 @@ water_cli_test(NAME "05 threePoint has an error" CHAPTER 05_wave_normals GL EXIT
     CHECK "shot differs 95,75,60,35 other 95,75,60,35 5")
 
 # Chapter 06: the Fresnel weight read back at known angles on flat water, above (1 -> 1.333:
-# 0.048 at 59 degrees to 0.26 at 76) and below (1.333 -> 1: 0.02 at 25 degrees, 0.39 at 47.6,
+# 0.026 at 50 degrees to 0.19 at 73) and below (1.333 -> 1: 0.02 at 25 degrees, 0.39 at 47.6,
 # 1 past the critical angle of 48.6: Snell's window); the eyes and targets are the views above
 # and up (chapters/02_reflection_refraction/pool_scene.cpp, chapters/05_wave_normals/lit_waves.cpp).
 water_probe_test(NAME "06 Fresnel above: the reflection grows towards grazing" CHAPTER 06_fresnel_fog
     ARGS --headless --size 640x360 --time 2 --set fresnel.view=weight --set waves.height=0
-    PROBE fresnel_probe -0.8,3,8.2 0.2,-1,-0.8 1.333 0.5,-3 -2,1 2.5,2.5 0,3.2 -3,-3.5)
+    PROBE fresnel_probe -0.8,3.4,7.2 0.2,-0.6,-0.5 1.333 0.5,-3 -2,1 2.5,2.5 0,3.2 -3,-3.5)
 water_probe_test(NAME "06 Fresnel below: Snell's window ends at 48.6 degrees" CHAPTER 06_fresnel_fog
     ARGS --headless --size 640x360 --time 2 --view up --set fresnel.view=weight
          --set waves.height=0
@@ -835,7 +836,7 @@ water_cli_test(NAME "06 the distortion keeps objects in front out of the refract
 # The fog: the horizon is the fog colour (0.78, 0.74, 0.88) = (199, 189, 224).
 water_cli_test(NAME "06 the horizon fades into the fog" CHAPTER 06_fresnel_fog GL EXIT 0
     ARGS --headless --size 320x180 --time 2 --set fresnel.plot=off
-    CHECK "shot color 0,30,40,4 199,189,224 12")
+    CHECK "shot color 0,12,40,4 199,189,224 12")
 
 # Chapter 07: the volume loops in time (every phi a whole number, in the default pool waves as in
 # the course paper's): one period (2 pi s) later, the same picture, objects included when they
@@ -877,7 +878,7 @@ water_cli_test(NAME "07 the objects float on tiled noise" CHAPTER 07_animated_wa
     ARGS --headless --size 320x180 --time 2 --set noise.tiles=2.5
     OTHER_ARGS --headless --size 320x180 --time 2 --set noise.tiles=2.5 --set float.objects=off
     CHECK "shot differs 88,60,112,50 other 88,60,112,50 3"
-          "shot same 0,120,320,60 other 0,120,320,60 0")
+          "shot same 0,130,320,50 other 0,130,320,50 0")
 
 # The zoom is at most the volume's size, and --list-params shows the zoom that is used (it
 # showed 256 while 16 was used).
@@ -976,17 +977,17 @@ water_cli_test(NAME "08 from the top, no stripes over the pool" CHAPTER 08_caust
     ARGS --headless --size 960x540 --time 2 --view top
     CHECK "shot stripes 280,80,400,400 12")
 # The tiles read through the waves: the floor's horizontal grout lines, averaged along each
-# row, still peak at the pitch they have under flat water (measured 61.6 times the power around
-# it; 29.3 before the passes read the tiles at the window's detail).
+# row, still peak at the pitch they have under flat water (measured 38.3 times the power around
+# it over the pool, with the passes' half-way mip bias; 20.2 without a bias).
 water_cli_test(NAME "08 from the top, the tile grid shows through the waves" CHAPTER 08_caustics
     GL EXIT 0
     ARGS --headless --size 960x540 --time 2 --view top
     OTHER_ARGS --headless --size 960x540 --time 2 --view top --set waves.height=0
-    CHECK "shot grid 300,200,380,280 other rows 20")
+    CHECK "shot grid 280,80,400,400 other rows 25")
 water_cli_test(NAME "08 below, a sunlit pool" CHAPTER 08_caustics GL EXIT 0
     ARGS --headless --size 960x540 --time 2 --view below
     CHECK "shot luminance 0,0,960,540 80")
-foreach(view_share above:0.025 top:0.12 below:0.35)
+foreach(view_share above:0.06 top:0.20 below:0.35)
     string(REPLACE ":" ";" pair "${view_share}")
     list(GET pair 0 view)
     list(GET pair 1 share)

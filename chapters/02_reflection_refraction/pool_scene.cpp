@@ -72,7 +72,7 @@ glm::vec3 poolSunDirection() {
 }
 
 std::vector<CameraView> poolViews() {
-    return {{"above", {-0.8f, 3.0f, 8.2f}, {0.2f, -1.0f, -0.8f}},
+    return {{"above", {-0.8f, 3.4f, 7.2f}, {0.2f, -0.6f, -0.5f}},
             {"below", {-3.2f, -1.25f, 3.3f}, {1.2f, -0.75f, -1.6f}}};
 }
 

@@ -236,13 +236,14 @@ const Program& PoolWater::skyProgram() const {
 float PoolWater::tileDetail(Pass pass) const {
     // A pass drawn at a fraction s of the window's size is seen enlarged 1/s times; a texture
     // read for its own pixels would take a mip level log2(1/s) coarser than the window's
-    // pixels need. The bias log2(s) (negative) gives back the window's level: the grout between
-    // the tiles stays a line instead of fading into the tiles.
+    // pixels need, and the grout between the tiles fades into them. The bias goes half way,
+    // 0.5 log2(s): the window's whole level would ask the pass for lines thinner than its
+    // pixels, which they hit or miss (aliasing: every few lines one darker).
     switch (pass) {
         case Pass::Reflection:
-            return std::log2(reflectionScale_);
+            return 0.5f * std::log2(reflectionScale_);
         case Pass::Refraction:
-            return std::log2(refractionScale_);
+            return 0.5f * std::log2(refractionScale_);
         case Pass::Camera:
             break;
     }

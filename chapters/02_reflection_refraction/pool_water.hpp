@@ -111,7 +111,7 @@ class PoolWater : public Chapter {
     void drawInsets(const Frame& frame, GpuTimer& timer) const;
     // Every solid, as one pass sees them (the sky comes after, where the pass needs it).
     void drawSolids(const WorldView& world, Pass pass, bool below);
-    // The mip bias of the tiles in a pass (the uniform tileDetail): log2 of its scale.
+    // The mip bias of the tiles in a pass (the uniform tileDetail): half log2 of its scale.
     float tileDetail(Pass pass) const;
     // The pixels of `target` where the water (with its reach) lies on screen.
     PixelRect waterRect(const Frame& frame, const Framebuffer& target) const;

@@ -8,7 +8,7 @@ namespace water {
 
 std::vector<CameraView> LitWaves::views() {
     std::vector<CameraView> views = SineWaveWater::views();
-    views.push_back({"top", {0.0f, 9.0f, 0.01f}, {0.0f, 0.0f, 0.0f}});
+    views.push_back({"top", {0.0f, 7.0f, 0.01f}, {0.0f, 0.0f, 0.0f}});
     views.push_back({"up", {-0.6f, -1.75f, 1.6f}, {-0.8f, 0.0f, 0.9f}});
     return views;
 }

@@ -56,9 +56,9 @@ vec3 alongView(vec3 color, vec3 worldPosition) {
 void main() {
     vec3 n = shadingNormal(normalize(worldNormal), worldPosition);
     vec3 toViewer = normalize(cameraPosition - worldPosition);
-    // A pass drawn smaller than the window is seen enlarged: its tiles are read at the detail of
-    // the window's pixels (tileDetail), not blurred once by a coarser mip level and again by
-    // the enlarging.
+    // A pass drawn smaller than the window is seen enlarged: its tiles are read finer than its
+    // own pixels (tileDetail, half way to the window's), not blurred once by a coarser mip
+    // level and again by the enlarging.
     vec3 albedo = textured ? texture(tiles, textureCoordinate(uv, worldPosition), tileDetail).rgb
                            : vec3(1.0);
     vec3 toSun;

@@ -22,7 +22,7 @@ struct MaterialParams {
 uniform MaterialParams material;
 uniform bool textured;
 uniform sampler2D tiles;
-uniform float tileDetail;  // the tiles' mip bias: log2 of the pass's scale (PoolWater::drawSolids)
+uniform float tileDetail;  // the tiles' mip bias, 0.5 log2(pass scale): PoolWater::tileDetail
 uniform vec3 cameraPosition;  // the eye of this pass (mirrored in the reflection)
 uniform int pass;
 uniform bool cameraBelow;

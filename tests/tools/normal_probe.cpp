@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         const auto width = static_cast<float>(image.width);
         const auto height = static_cast<float>(image.height);
         water::Camera camera;
-        camera.setView({"top", {0.0f, 9.0f, 0.01f}, {0.0f, 0.0f, 0.0f}});
+        camera.setView({"top", {0.0f, 7.0f, 0.01f}, {0.0f, 0.0f, 0.0f}});
         const glm::mat4 viewProj = camera.projectionMatrix(width / height) * camera.viewMatrix();
         bool ok = true;
         for (int a = 3; a < argc; ++a) {

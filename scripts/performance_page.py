@@ -612,6 +612,10 @@ def design_section():
         "more in U here than on a GPU: together about 2.5 U of every chapter's frame at "
         "1280×720, which is why chapters 02 and 03 miss their budgets on this driver (chapter 08 "
         "misses by more: its shadows, photons and passes are also over).",
+        "- The water's passes cost by the pixels the pool covers. Since the `above` view came "
+        "closer, so that the pool fills the frame, chapter 08's water and refraction passes take "
+        "3.2 U together, about 1 U more than from the farther view before (2.3 U), because more "
+        "of the frame is water.",
         "- With other work on the two cores, the noise generator's two threads share them while "
         "the single-threaded reference hardly suffers: its speed-up then falls. The start-up "
         "ratios move by a tenth between rounds on a loaded machine.",

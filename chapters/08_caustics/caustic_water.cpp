@@ -63,8 +63,7 @@ void CausticWater::setup(SetupContext& context) {
     depth_ = &shaders().load("02_reflection_refraction/scene.vert", "08_caustics/depth.frag");
     shadowAbove_.emplace(1024);
     shadowBelow_.emplace(512);
-    // One float channel (scene.frag reads .r).
-    causticsTarget_.emplace(GL_R32F);
+    causticsTarget_.emplace(kPhotonFormat);
     compareTarget_.emplace(GL_RGBA8);
 }
 

@@ -30,6 +30,9 @@ class CausticWater : public AnimatedWater {
     // back, a 12 s loop (the same at any --time): above at t = 0, exactly at the water at
     // t = 3, below at 6, at the water again at 9.
     static std::vector<CameraView> views();
+    // The photons' texture: one float channel (scene.frag reads .r). Half floats: the photons
+    // add up in it, and a browser blends into 32-bit floats only with EXT_float_blend.
+    static constexpr GLenum kPhotonFormat = GL_R16F;
 
     // Chapter 07's, then caustics.*.
     void declare(Params& params) override;

@@ -138,11 +138,12 @@ void Framebuffer::resize(int width, int height, float scale) {
     color_ = Texture(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, color_.id());
     const bool isFloat = colorFormat_ == GL_RGBA16F || colorFormat_ == GL_RGBA32F ||
-                         colorFormat_ == GL_R32F || colorFormat_ == GL_RG32F;
+                         colorFormat_ == GL_R16F || colorFormat_ == GL_R32F ||
+                         colorFormat_ == GL_RG32F;
     // No pixels are given, but OpenGL ES (WebGL2) still wants the channels the format has.
-    const GLenum channels = colorFormat_ == GL_R32F    ? GL_RED
-                            : colorFormat_ == GL_RG32F ? GL_RG
-                                                       : GL_RGBA;
+    const GLenum channels = colorFormat_ == GL_R16F || colorFormat_ == GL_R32F ? GL_RED
+                            : colorFormat_ == GL_RG32F                         ? GL_RG
+                                                                               : GL_RGBA;
     glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(colorFormat_), width, height, 0, channels,
                  isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
     color_.setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);

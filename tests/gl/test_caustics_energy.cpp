@@ -11,6 +11,7 @@
 #include "chapters/06_fresnel_fog/fog.hpp"
 #include "chapters/06_fresnel_fog/optics.hpp"
 #include "chapters/07_animated_water/underwater_light.hpp"
+#include "chapters/08_caustics/caustic_water.hpp"
 #include "chapters/08_caustics/caustics.hpp"
 #include "common/core/mesh_data.hpp"
 #include "common/gl/mesh.hpp"
@@ -33,7 +34,7 @@ struct Landed {
     double total = 0.0;  // sum of brightness * texel area: the light that landed, in m^2
     float peak = 0.0f;
     std::vector<float> values;
-    Framebuffer texture{GL_RGBA32F};  // the net's texture, for the scene's light
+    Framebuffer texture{CausticWater::kPhotonFormat};  // the net's texture, as the chapter's
 };
 
 const glm::vec3 kToSun = glm::normalize(glm::vec3(-0.45f, 0.55f, -0.7f));  // the pool's sun

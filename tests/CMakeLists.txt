@@ -253,11 +253,15 @@ foreach(view above below)
 endforeach()
 water_golden_test(08_caustics below VARIANT compare SET caustics.compare=on)
 water_golden_test(08_caustics dive AT 3)
+# And every other view of the complete scene.
+foreach(view surface top up)
+    water_golden_test(08_caustics ${view})
+endforeach()
 
 # Chapter 07 draws chapter 06's water with chapters/06_fresnel_fog/optical_water.cpp and
 # shaders/06_fresnel_fog/: with the sun unbent (as in chapter 06), no floating objects and the waves' own
 # speed, it is chapter 06. Its own pictures at two times: the waves and the objects move.
-foreach(view above below surface)
+foreach(view above below surface top up)
     water_golden_test(07_animated_water ${view})
 endforeach()
 foreach(view above below)
@@ -268,7 +272,7 @@ endforeach()
 
 # Chapter 06 draws chapter 05's normals with chapters/05_wave_normals/lit_waves.cpp: with chapter 02's
 # fixed mix, no distortion and no fog, it is chapter 05.
-foreach(view above below up)
+foreach(view above below up top)
     water_golden_test(06_fresnel_fog ${view})
 endforeach()
 # Paths that a parity test covers but no picture did: the exp fog in the air and the fog model
@@ -290,6 +294,7 @@ foreach(view above below)
         SET lighting.specular=0 lighting.diffuse=0 waves.plot=on waves.slicePanel=on)
 endforeach()
 water_golden_test(05_wave_normals up)
+water_golden_test(05_wave_normals top)
 
 # Chapter 04 draws chapter 03's noise with chapters/03_noise/noisy_water.cpp: with the waves out of
 # the volume, the time fixed at the slice, the flat water and no plot, it is chapter 03.

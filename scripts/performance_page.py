@@ -608,10 +608,13 @@ def design_section():
         "instance, compile their under-water case only into the passes that can draw a point "
         "under the water (`shaders/08_caustics/sun_shadows.glsl`), which took 1.5 U off the "
         "complete scene's main pass from above.",
-        "- The edge smoothing (`antialias`, page 01) and the sRGB encoding of every pass cost "
-        "more in U here than on a GPU: together about 2.5 U of every chapter's frame at "
-        "1280×720, which is why chapters 02 and 03 miss their budgets on this driver (chapter 08 "
-        "misses by more: its shadows, photons and passes are also over).",
+        "- The edge smoothing (`antialias`, page 01) costs more in U here than on a GPU: about "
+        "2.4 U of every chapter's frame at 1280×720, which is why chapters 02 and 03 miss their "
+        "budgets on this driver (chapter 08 misses by more: its shadows, photons and passes are "
+        "also over). Of those 2.4 U in chapter 02, measured by leaving each step out: the copy "
+        "of the frame's bytes "
+        "0.6, the search for edges (five fetches at every pixel) 0.9, the smoothing of the "
+        "marked pixels 0.7, the clear of the stencil 0.06.",
         "- The water's passes cost by the pixels the pool covers. Since the `above` view came "
         "closer, so that the pool fills the frame, chapter 08's water and refraction passes take "
         "3.2 U together, about 1 U more than from the farther view before (2.3 U), because more "

@@ -1,5 +1,5 @@
 // The UI layer of the browser build. There is no ImGui to draw with: the panel is the page's
-// (HTML, made from the parameter registry; to come), and the labels and plots over the image
+// (HTML, web/panel.js, made from the parameter registry), and the labels and plots over the image
 // are drawn here as ImGui lays them out on the desktop, in another font: the 5x7 bitmap font
 // (common/core/bitmap_font.hpp), twice as tall, so that a line of it is about as wide and as
 // tall as ImGui's 13-pixel font.
